@@ -21,11 +21,12 @@ def fmus(tmp_path_factory, monkeypatch_module):
     monkeypatch_module.setitem(build.FMUS, "RCNetwork", "BuildTests.RCNetwork")
     monkeypatch_module.setitem(build.FMUS, "NonlinearLoop", "BuildTests.NonlinearLoop")
     monkeypatch_module.setitem(build.FMUS, "NoRealRoot", "BuildTests.NoRealRoot")
+    monkeypatch_module.setitem(build.FMUS, "BoundedLoop", "BuildTests.BoundedLoop")
     monkeypatch_module.setitem(build.FMUS, "SameNameModifiers", "BuildTests.SameNameModifiers")
     monkeypatch_module.setitem(build.FMUS, "FunctionCall", "BuildTests.FunctionCall")
     monkeypatch_module.setitem(build.FMUS, "UsesTime", "BuildTests.UsesTime")
     paths = {}
-    for name in ("RCNetwork", "NonlinearLoop", "NoRealRoot", "SameNameModifiers", "FunctionCall", "UsesTime"):
+    for name in ("RCNetwork", "NonlinearLoop", "NoRealRoot", "BoundedLoop", "SameNameModifiers", "FunctionCall", "UsesTime"):
         paths[name], rebuilt = build.build_fmu(name, out_dir=out, library=LIBRARY)
         assert rebuilt
     return paths
@@ -118,6 +119,18 @@ def test_newton_failure_is_a_clear_error(fmus):
     with FMUModel(fmus["NoRealRoot"]) as model:
         model.initialize({"u": 5.0})
         assert model.get(["z"])[0] == pytest.approx(2.0, rel=1e-12)
+
+
+def test_newton_keeps_tears_inside_their_bounds(fmus):
+    """From z = 100 the full Newton step of sqrt(z) = 1 goes to z = -80, where the residual is
+    flat (and smaller than at the start, so plain damping accepts it); the declared min = 0
+    shortens the step, and the iteration converges."""
+    with FMUModel(fmus["BoundedLoop"]) as model:
+        model.initialize({"u": 1.0})
+        assert model.get(["z"])[0] == pytest.approx(1.0, rel=1e-12)
+        model.set({"u": 3.0}, allowed=("input",))
+        model.step(1.0)
+        assert model.get(["z"])[0] == pytest.approx(9.0, rel=1e-12)
 
 
 def test_nan_input_is_rejected_before_the_fmu(fmus):

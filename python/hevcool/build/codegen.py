@@ -184,6 +184,8 @@ def _model_header(causal: CausalModel, layout: _Layout, guid: str, workdir: Path
     text += _c_array("double", "model_u_default", u_default)
     text += _c_array("double", "model_x_nominal", (_c_double(abs(v.nominal)) for v in layout.states))
     text += _c_array("double", "model_z_nominal", (_c_double(abs(v.nominal)) for v in layout.tears))
+    text += _c_array("double", "model_z_min", (_c_double(v.min if v.min is not None else -math.inf) for v in layout.tears))
+    text += _c_array("double", "model_z_max", (_c_double(v.max if v.max is not None else math.inf) for v in layout.tears))
     text += _c_array("int", "model_vr_kind", (k for k, _, _ in layout.refs))
     text += _c_array("int", "model_vr_index", (str(i) for _, i, _ in layout.refs))
     text += _c_array("char *", "model_vr_name", (_c_string(_fmi_name(k, v)) for k, _, v in layout.refs))

@@ -11,7 +11,8 @@
  *   model_vars(x, u, p, z)    -> y                   every algebraic variable
  *
  * Co-Simulation integrates with CVODE (BDF, Newton, dense direct solver) to each communication
- * point and re-initialises the integrator when an input changed (inputs are held over a step).
+ * point; inputs are held over a step, and the integrator is re-initialised when an input change
+ * makes the derivatives jump by much more than the tolerance (see derivative_jump).
  * All state lives in the instance, so several instances can run in one process.
  */
 #include <math.h>
@@ -46,6 +47,7 @@ typedef struct {
     double time, tolerance;
 
     double p[DIM(N_P)], u[DIM(N_U)], x[DIM(N_X)], xdot[DIM(N_X)];
+    double xdot_step[DIM(N_X)]; /* derivatives at the end of the last step, before the inputs changed */
     double z[DIM(N_Z)], z_start[DIM(N_Z)], y[DIM(N_Y)];
     int z_valid, xdot_valid, y_valid, inputs_changed;
     char failure[1024];
@@ -165,18 +167,29 @@ static int lu_solve(double *J, double *r, double *dz, int n) {
     return 0;
 }
 
+/* Largest fraction of the Newton step dz that keeps every tear variable inside its declared
+ * bounds (Modelica min/max), leaving a tenth of the distance: outside them the model may be
+ * undefined or flat (a clamped property fit), which would stall the iteration. */
+static double step_limit(const double *z, const double *dz) {
+    double lambda = 1.0;
+    for (int i = 0; i < N_Z; i++) {
+        double room = dz[i] < 0.0 ? model_z_min[i] - z[i] : model_z_max[i] - z[i];
+        if (isfinite(room) && room * dz[i] > 0.0 && dz[i] / room > 0.9)
+            lambda = fmin(lambda, 0.9 * room / dz[i]);
+    }
+    return lambda;
+}
+
 /* Damped Newton on the tear variables from the current z (warm start); if that fails, once more
  * from the start values. Returns 0 on success, leaves a message in c->failure otherwise. */
 static int newton(Instance *c, const double *x) {
     for (int attempt = 0; attempt < 2; attempt++) {
         if (attempt == 1) memcpy(c->z, c->z_start, sizeof c->z);
-        double norm = INFINITY;
-        int converged = 0;
-        for (int it = 0; it < 60 && !converged; it++) {
-            call4(c, model_resid, x, c->newton_r, c->newton_J);
-            norm = residual_norm(c->newton_r);
+        call4(c, model_resid, x, c->newton_r, c->newton_J);
+        double norm = residual_norm(c->newton_r);
+        for (int it = 0; it < 60; it++) {
             if (!isfinite(norm) || !all_finite(c->newton_J, N_Z * N_Z)) break;
-            if (norm == 0.0) { converged = 1; break; }
+            if (norm == 0.0) return 0;
             if (lu_solve(c->newton_J, c->newton_r, c->newton_dz, N_Z)) break;
             double step = 0.0;
             for (int i = 0; i < N_Z; i++) {
@@ -186,22 +199,22 @@ static int newton(Instance *c, const double *x) {
             }
             if (step < 1e-10) { /* converged: take the last, tiny step */
                 for (int i = 0; i < N_Z; i++) c->z[i] += c->newton_dz[i];
-                converged = 1;
-                break;
+                return 0;
             }
-            /* Damping: halve the step until the residual decreases and stays finite. */
+            /* Damping: halve the step until the residual decreases and stays finite; the residual
+             * and Jacobian at the accepted point start the next iteration. */
             memcpy(c->newton_trial, c->z, sizeof c->z);
-            double lambda = 1.0;
+            double lambda = step_limit(c->z, c->newton_dz), trial = INFINITY;
             int accepted = 0;
             for (int halving = 0; halving < 12 && !accepted; halving++, lambda *= 0.5) {
                 for (int i = 0; i < N_Z; i++) c->z[i] = c->newton_trial[i] + lambda * c->newton_dz[i];
                 call4(c, model_resid, x, c->newton_r, c->newton_J);
-                double trial = residual_norm(c->newton_r);
+                trial = residual_norm(c->newton_r);
                 accepted = isfinite(trial) && trial < norm;
             }
             if (!accepted) break;
+            norm = trial;
         }
-        if (converged) return 0;
         snprintf(c->failure, sizeof c->failure,
                  "the algebraic loop in %s did not converge at t = %g s (residual norm %g)",
                  MODEL_TEARS, c->time, norm);
@@ -280,6 +293,24 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
         }
     }
     return 0;
+}
+
+/* An input change makes the derivatives jump at the communication point. CVODE's error control
+ * steps through a small jump more cheaply than a restart, which drops the BDF history and the
+ * Jacobian (measured: WLTC hot with the ThermalSystem FMU, 1800 x 1 s, 0.8 s instead of 1.2 s, fuel
+ * within 1e-6); a large jump is restarted. The size of a jump is the change of the state over the
+ * current step size in CVODE's weighted RMS norm, i.e. in units of the local error tolerance. */
+#define RESTART_JUMP 10.0
+
+static double derivative_jump(Instance *c) {
+    sunrealtype h = 0.0;
+    CVodeGetCurrentStep(c->cvode, &h);
+    double sum = 0.0;
+    for (int i = 0; i < N_X; i++) {
+        double e = h * (c->xdot[i] - c->xdot_step[i]) / (c->tolerance * (fabs(c->x[i]) + model_x_nominal[i]));
+        sum += e * e;
+    }
+    return sqrt(sum / N_X);
 }
 
 static void cvode_message(int error_code, const char *module, const char *function, char *msg,
@@ -400,6 +431,7 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
     compute_start(c);
     invalidate(c);
     if (ensure_variables(c)) return fail(c, "initialization failed: %s", c->failure);
+    memcpy(c->xdot_step, c->xdot, sizeof c->xdot);
     if (create_solver(c) != fmi2OK) return fmi2Error;
     c->phase = Running;
     return fmi2OK;
@@ -613,13 +645,16 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean no
         return fail(c, "fmi2DoStep: communication point %.17g differs from the FMU time %.17g", t, c->time);
     if (N_X > 0) {
         if (c->inputs_changed) {
-            /* Restart from the current state; the first step may be as long as the last one taken,
-             * which spares CVODE its initial step-size search after every input change. */
-            sunrealtype last_step = 0.0;
-            CVodeGetLastStep(c->cvode, &last_step);
-            memcpy(N_VGetArrayPointer(c->nv), c->x, N_X * sizeof(double));
-            if (CVodeReInit(c->cvode, c->time, c->nv)) return fail(c, "CVodeReInit failed at t = %g s", c->time);
-            CVodeSetInitStep(c->cvode, last_step > 0.0 && last_step < h ? last_step : 0.0);
+            if (ensure_derivatives(c)) return fail(c, "%s", c->failure);
+            if (derivative_jump(c) > RESTART_JUMP) {
+                /* Restart from the current state; the first step may be as long as the last one
+                 * taken, which spares CVODE its initial step-size search. */
+                sunrealtype last_step = 0.0;
+                CVodeGetLastStep(c->cvode, &last_step);
+                memcpy(N_VGetArrayPointer(c->nv), c->x, N_X * sizeof(double));
+                if (CVodeReInit(c->cvode, c->time, c->nv)) return fail(c, "CVodeReInit failed at t = %g s", c->time);
+                CVodeSetInitStep(c->cvode, last_step > 0.0 && last_step < h ? last_step : 0.0);
+            }
             c->inputs_changed = 0;
         }
         c->failure[0] = '\0';
@@ -637,6 +672,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean no
     set_model_time(c, c->time);
     invalidate(c);
     if (ensure_variables(c)) return fail(c, "%s", c->failure);
+    memcpy(c->xdot_step, c->xdot, sizeof c->xdot);
     return fmi2OK;
 }
 

@@ -121,4 +121,11 @@ package BuildTests "Small models with known solutions that exercise the FMU buil
   equation
     z ^ 2 = u - 1.0;
   end NoRealRoot;
+
+  model BoundedLoop "sqrt(z) = u from z = 100: the full Newton step would leave z >= 0 for a region where the residual is flat"
+    input Real u(start = 1.0) "Input";
+    output Real z(start = 100.0, min = 0.0) "Solution z = u^2";
+  equation
+    sqrt(max(z, 0.0)) = u;
+  end BoundedLoop;
 end BuildTests;
