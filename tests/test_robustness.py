@@ -16,7 +16,7 @@ import pytest
 from hevcool import build, cosim
 from hevcool.cosim import Climate, CoSimulation, RunOptions
 from hevcool.cycles import DriveCycle, load_cycle
-from hevcool.fmu import FMUError
+from hevcool.fmu import FMUError, FMUInstances
 
 HOT = Climate(308.15, 800.0, 0.4)
 
@@ -70,6 +70,25 @@ def test_two_runs_in_one_process_are_identical(fmus):
         r.summary.pop("wall_time_s")
     assert runs[0].summary == runs[1].summary
     assert runs[0].timeseries.equals(runs[1].timeseries)
+
+
+def test_reused_fmu_instances_give_the_same_run(fmus):
+    """Runs on FMU instances kept in a pool (fmi2Reset between runs, as a sweep worker does) equal a
+    run on freshly loaded FMUs, also after another climate and after an FMU error."""
+    cycle = load_cycle("WLTC").head(300.0)
+    fresh = CoSimulation(cycle, HOT, RunOptions(), fmus=fmus).run()
+    with FMUInstances() as pool:
+        CoSimulation(cycle, Climate(318.15, 1200.0, 0.9), RunOptions(), fmus=fmus, instances=pool).run()
+        thermal = pool.acquire(fmus["ThermalSystem"])
+        thermal.initialize()
+        with pytest.raises(FMUError, match="n_comp = -1 is outside its range"):
+            thermal.set({"n_comp": -1.0}, allowed=("input",))
+        reused = CoSimulation(cycle, HOT, RunOptions(), fmus=fmus, instances=pool).run()
+        assert pool.acquire(fmus["ThermalSystem"]) is thermal, "the pool keeps one instance per FMU"
+    for r in (fresh, reused):
+        r.summary.pop("wall_time_s")
+    assert reused.summary == fresh.summary
+    assert reused.timeseries.equals(fresh.timeseries)
 
 
 # -- accuracy ------------------------------------------------------------------------------------
@@ -284,6 +303,17 @@ def test_climate_corners_on_the_wltc_head(ambient_C, solar, rh, fmus):
     if ambient_C == 50:
         assert s["cabin_final_C"] < 40.0 and s["battery_max_C"] <= 50.0 + 1e-3
         assert result.timeseries["thermal.T_batt"].iloc[-1] < result.timeseries["thermal.T_batt"].iloc[0]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("ambient_C", [15, 25, 35, 45])
+def test_full_wltc_across_the_climate_range(ambient_C, fmus):
+    """The whole WLTC with cooling at solar 0, 600 and 1200 W/m². Near 25 °C the compressor cycles
+    at the edge of the cabin band; one of its restarts once sent the Newton iteration of the
+    suction pressure below zero, where the residual is flat (fixed by bounded Newton steps)."""
+    for solar in (0.0, 600.0, 1200.0):
+        climate = Climate(ambient_C + 273.15, solar, 0.4)
+        check_sensible(CoSimulation("WLTC", climate, RunOptions(ac=True), fmus=fmus).run(), climate)
 
 
 def test_hotter_and_more_humid_costs_more_fuel(fmus):

@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import dataclasses
 import tomllib
+from contextlib import nullcontext
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .fmu import FMUModel
+from .fmu import FMUInstances, FMUModel
 
 __all__ = ["CABIN_DATA", "ChamberResult", "load_cabin_data", "uniform_start", "hot_soak", "saturated_state",
            "pull_down", "crossing_time", "run_chamber_tests"]
@@ -74,10 +75,13 @@ def _run(fmu_path, scenario: dict, starts: dict[str, float], duration_s: float, 
     return df
 
 
-def uniform_start(fmu_path, inputs: dict[str, float], T_K: float) -> dict[str, float]:
+def uniform_start(fmu_path, inputs: dict[str, float], T_K: float,
+                  instances: FMUInstances | None = None) -> dict[str, float]:
     """Start parameters of a cabin soaked at ``T_K`` (K): every temperature at ``T_K``, the air at the
-    ambient humidity ratio that the FMU computes from ``inputs`` (the cabin inputs, SI)."""
-    with FMUModel(fmu_path) as cabin:
+    ambient humidity ratio that the FMU computes from ``inputs`` (the cabin inputs, SI). With
+    ``instances``, the FMU instance is taken from (and left in) that pool."""
+    with FMUInstances() if instances is None else nullcontext(instances) as pool:
+        cabin = pool.acquire(fmu_path)
         cabin.initialize(inputs)
         (W_amb,) = cabin.get(["W_amb"])
     starts = {p: float(T_K) for p in STATE_STARTS.values()}

@@ -36,7 +36,7 @@ import pandas as pd
 from .chamber import uniform_start
 from .control import ThermalController, load_controller_params
 from .cycles import DriveCycle, load_cycle
-from .fmu import FMUError, FMUModel
+from .fmu import FMUError, FMUInstances
 from .powertrain import Powertrain, load_vehicle
 from .powertrain.model import STEP_FIELDS
 from .powertrain.params import VehicleParams, with_value
@@ -123,7 +123,7 @@ class CoSimulation:
 
     def __init__(self, cycle: DriveCycle | str | Path, climate: Climate, options: RunOptions = RunOptions(),
                  fmus: dict[str, Path] | None = None, vehicle: VehicleParams | None = None,
-                 controller_params=None):
+                 controller_params=None, instances: FMUInstances | None = None):
         cycle = cycle if isinstance(cycle, DriveCycle) else load_cycle(cycle)
         self.cycle = cycle.resample(options.dt_s)
         self.climate = climate
@@ -138,8 +138,20 @@ class CoSimulation:
 
             fmus = {name: build_fmu(name)[0] for name in FMU_NAMES}
         self.fmus = fmus
+        #: loaded FMU instances to reuse (None: load the FMUs for each run and close them after it)
+        self.instances = instances
 
     def run(self, progress: Callable[[int, int], None] | None = None) -> RunResult:
+        """Simulate the cycle; ``progress(k, n)`` is called after each of the n steps. Raises
+        :class:`RunError` (with the results computed so far) when the run stops early."""
+        instances = self.instances if self.instances is not None else FMUInstances()
+        try:
+            return self._run(instances, progress)
+        finally:
+            if self.instances is None:
+                instances.close()
+
+    def _run(self, instances: FMUInstances, progress) -> RunResult:
         t_wall = time.perf_counter()
         o, c = self.options, self.climate
         cycle = self.cycle
@@ -155,14 +167,10 @@ class CoSimulation:
         cabin_inputs = {"T_amb": T_amb, "phi_amb": c.relative_humidity, "SI": c.solar_W_m2,
                         "v_veh": float(cycle.speed_mps[0]), "m_flow_vent": 0.0, "T_vent": cabin_start,
                         "W_vent": 0.0, "n_pas": o.n_passengers}
-        cabin = FMUModel(self.fmus["Cabin"], tolerance=o.tolerance,
-                         parameters=uniform_start(self.fmus["Cabin"], cabin_inputs, cabin_start))
-        try:
-            thermal = FMUModel(self.fmus["ThermalSystem"], tolerance=o.tolerance,
-                               parameters={name: battery_start for name in _THERMAL_STARTS})
-        except BaseException:
-            cabin.close()
-            raise
+        cabin_parameters = uniform_start(self.fmus["Cabin"], cabin_inputs, cabin_start, instances)
+        cabin = instances.acquire(self.fmus["Cabin"], cabin_parameters, o.tolerance)
+        thermal = instances.acquire(self.fmus["ThermalSystem"], {name: battery_start for name in _THERMAL_STARTS},
+                                    o.tolerance)
         units = {**{f"cabin.{name}": cabin.units[name] for name in CABIN_OUTPUTS},
                  **{f"thermal.{name}": thermal.units[name] for name in THERMAL_OUTPUTS}}
         rows_thermal, rows_cabin, rows_pt, rows_ctl = [], [], [], []
@@ -200,9 +208,6 @@ class CoSimulation:
                     progress(k + 1, n)
         except (FMUError, ValueError) as exc:
             error = exc
-        finally:
-            cabin.close()
-            thermal.close()
         result = self._result(rows_pt, rows_thermal, rows_cabin, rows_ctl, soc0, time.perf_counter() - t_wall,
                               units, complete=error is None)
         if error is not None:
@@ -285,6 +290,11 @@ def _unit_from_suffix(column: str) -> str:
     return next((unit for suffix, unit in _UNIT_SUFFIXES if column.endswith(suffix)), "")
 
 
+#: FMU instances of this process for :func:`run_case`: a sweep worker loads each FMU once and
+#: resets it for every further case (processes never share it, see hevcool.sweep.worker).
+_CASE_INSTANCES = FMUInstances()
+
+
 def run_case(case: dict) -> dict:
     """One sweep case (``cycle``, ``ambient_C``, ``solar_W_m2``, ``rh_percent``, ``ac`` "on"/"off",
     and ``vehicle.<dotted key>`` overrides) -> its summary."""
@@ -295,5 +305,6 @@ def run_case(case: dict) -> dict:
     climate = Climate(float(case.get("ambient_C", 25.0)) + 273.15, float(case.get("solar_W_m2", 0.0)),
                       float(case.get("rh_percent", 40.0)) / 100.0)
     ac = str(case.get("ac", "on")).lower() in ("on", "true", "1")
-    return CoSimulation(case.get("cycle", "WLTC"), climate, RunOptions(ac=ac), vehicle=vehicle).run().summary
+    return CoSimulation(case.get("cycle", "WLTC"), climate, RunOptions(ac=ac), vehicle=vehicle,
+                        instances=_CASE_INSTANCES).run().summary
 

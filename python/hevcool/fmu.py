@@ -34,7 +34,7 @@ from fmpy.fmi2 import (
 )
 from fmpy import calloc, free
 
-__all__ = ["FMUError", "FMUModel", "simulate"]
+__all__ = ["FMUError", "FMUInstances", "FMUModel", "simulate"]
 
 # fmpy's native logger proxy (which formats the variadic message) keeps one Python logger per
 # process, so all instances share one callback and messages are routed by instance name.
@@ -104,9 +104,10 @@ class FMUModel:
         self.outputs = [v.name for v in md.modelVariables if v.causality == "output"]
         self.parameters = [v.name for v in md.modelVariables if v.causality == "parameter"]
         self.time = float(start_time)
-        self._last_inputs = {n: float(self.variables[n].start) for n in self.inputs}
+        self._last_inputs = self._start_inputs()
         self._log: list[str] = []
         self._buffers: dict[tuple[str, ...], tuple] = {}
+        self._checked: set[tuple] = set()  # (names, allowed) already validated by _check_names
         self._instance_id = f"{self.name}#{next(_instance_counter)}"
         self._fmu = None
         self._unzipdir = extract(str(self.path))
@@ -125,6 +126,9 @@ class FMUModel:
                    tolerance=tolerance, startTime=start_time)
         if parameters:
             self.set(parameters, allowed=("parameter",))
+
+    def _start_inputs(self) -> dict[str, float]:
+        return {n: float(self.variables[n].start) for n in self.inputs}
 
     # -- names and buffers -----------------------------------------------------------------
 
@@ -149,12 +153,15 @@ class FMUModel:
             buf = self._buffers[names] = (vrs, values, np.frombuffer(values, dtype=np.float64))
         return buf
 
-    def _call(self, action: str, function: Callable, *args, **kwargs):
+    def _call(self, action: str | Callable[[], str], function: Callable, *args, **kwargs):
+        """Call an fmpy function; ``action`` (or a function giving it, to spare formatting it on
+        every step) says what was being done, for the error."""
         logged = len(self._log)
         try:
             return function(*args, **kwargs)
         except Exception as exc:  # FMICallException, or a plain Exception from fmpy
             messages = self._log[logged:] or [str(exc)]
+            action = action() if callable(action) else action
             raise FMUError(self.path.name, action, self.time, self._last_inputs, messages) from None
 
     # -- the FMI calls ---------------------------------------------------------------------
@@ -162,19 +169,21 @@ class FMUModel:
     def set(self, values: Mapping[str, float], allowed=("parameter", "input")) -> None:
         """Set parameters (before :meth:`initialize`) or inputs, by name, in SI units."""
         names = tuple(values)
-        self._check_names(names, allowed)
-        numbers = []
-        for name in names:
-            value = float(values[name])
-            if not math.isfinite(value):
-                raise ValueError(f"{self.path.name}: {name} = {value} at t = {self.time:g} s is not finite")
-            numbers.append(value)
+        if (names, allowed) not in self._checked:
+            self._check_names(names, allowed)
+            self._checked.add((names, allowed))
+        numbers = [float(values[name]) for name in names]
+        if not all(map(math.isfinite, numbers)):
+            name, value = next((n, v) for n, v in zip(names, numbers) if not math.isfinite(v))
+            raise ValueError(f"{self.path.name}: {name} = {value} at t = {self.time:g} s is not finite")
         vrs, buf, array = self._buffer(names)
         array[:] = numbers
+        last = self._last_inputs
         for name, value in zip(names, numbers):
-            if name in self._last_inputs:
-                self._last_inputs[name] = value
-        self._call(f"setting {', '.join(names)}", self._fmu.fmi2SetReal, self._fmu.component, vrs, len(names), buf)
+            if name in last:
+                last[name] = value
+        self._call(lambda: f"setting {', '.join(names)}", self._fmu.fmi2SetReal, self._fmu.component, vrs,
+                   len(names), buf)
 
     def initialize(self, inputs: Mapping[str, float] | None = None) -> None:
         """Set the initial inputs and leave initialisation mode."""
@@ -188,16 +197,30 @@ class FMUModel:
         """Current values of the named variables (SI units), as a new array."""
         names = tuple(names)
         vrs, buf, array = self._buffer(names)
-        self._call(f"getting {', '.join(names[:3])}", self._fmu.fmi2GetReal, self._fmu.component, vrs, len(names), buf)
+        self._call(lambda: f"getting {', '.join(names[:3])}", self._fmu.fmi2GetReal, self._fmu.component, vrs,
+                   len(names), buf)
         return array.copy()
 
     def step(self, dt: float) -> None:
         """Advance by one communication step of ``dt`` seconds."""
         if not self._initialized:
             self.initialize()
-        self._call(f"doStep({self.time:g} s, {dt:g} s)", self._fmu.doStep,
+        self._call(lambda: f"doStep({self.time:g} s, {dt:g} s)", self._fmu.doStep,
                    currentCommunicationPoint=self.time, communicationStepSize=dt)
         self.time += dt
+
+    def reset(self, parameters: Mapping[str, float] | None = None, tolerance: float = 1e-6,
+              start_time: float = 0.0) -> None:
+        """Back to the state of a new instance (``fmi2Reset``), with new parameters and tolerance:
+        reusing an instance spares unpacking and loading the FMU."""
+        self._call("resetting", self._fmu.reset)
+        self._initialized = False
+        self.time = float(start_time)
+        self._last_inputs = self._start_inputs()
+        self._call("setting up the experiment", self._fmu.setupExperiment,
+                   tolerance=tolerance, startTime=start_time)
+        if parameters:
+            self.set(parameters, allowed=("parameter",))
 
     def close(self) -> None:
         if getattr(self, "_fmu", None) is None:
@@ -223,6 +246,47 @@ class FMUModel:
             self.close()
         except Exception:
             pass
+
+
+class FMUInstances:
+    """Loaded FMU instances kept for reuse, one per FMU file (a sweep worker keeps one of these
+    for all its cases). :meth:`acquire` hands out the instance reset to a new state; the caller
+    uses it for one run at a time and does not close it. A changed FMU file (modification time or
+    size) is loaded afresh."""
+
+    def __init__(self):
+        self._models: dict[Path, tuple[tuple[int, int], FMUModel]] = {}
+
+    def acquire(self, path, parameters: Mapping[str, float] | None = None, tolerance: float = 1e-6) -> FMUModel:
+        path = Path(path).resolve()
+        if not path.is_file():
+            raise FileNotFoundError(f"FMU {path} does not exist: run `make build-fmus`")
+        stat = path.stat()
+        stamp = (stat.st_mtime_ns, stat.st_size)
+        kept = self._models.pop(path, None)
+        if kept is not None:
+            if kept[0] == stamp:
+                try:
+                    kept[1].reset(parameters, tolerance)
+                    self._models[path] = kept
+                    return kept[1]
+                except FMUError:
+                    pass  # e.g. a parameter out of range: raise it from a fresh instance below
+            kept[1].close()
+        model = FMUModel(path, parameters=parameters, tolerance=tolerance)
+        self._models[path] = (stamp, model)
+        return model
+
+    def close(self) -> None:
+        for _, model in self._models.values():
+            model.close()
+        self._models.clear()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
 
 
 def simulate(path, stop_time: float, inputs: Mapping[str, float | Callable[[float], float]] | pd.DataFrame | None = None,

@@ -186,7 +186,7 @@ static int newton(Instance *c, const double *x) {
     for (int attempt = 0; attempt < 2; attempt++) {
         if (attempt == 1) memcpy(c->z, c->z_start, sizeof c->z);
         call4(c, model_resid, x, c->newton_r, c->newton_J);
-        double norm = residual_norm(c->newton_r);
+        double norm = residual_norm(c->newton_r), last_step = INFINITY;
         for (int it = 0; it < 60; it++) {
             if (!isfinite(norm) || !all_finite(c->newton_J, N_Z * N_Z)) break;
             if (norm == 0.0) return 0;
@@ -197,7 +197,11 @@ static int newton(Instance *c, const double *x) {
                 double s = fabs(c->newton_dz[i]) / scale;
                 if (s > step) step = s;
             }
-            if (step < 1e-10) { /* converged: take the last, tiny step */
+            /* Converged when the error left after this step is below 1e-10 (relative): the step
+             * itself is that small, or the contraction rate of the last two full steps says so
+             * (error after the step <= step * rate / (1 - rate)). */
+            double rate = isfinite(last_step) ? step / last_step : 1.0;
+            if (step < 1e-10 || (rate < 0.5 && step * rate / (1.0 - rate) < 1e-10)) {
                 for (int i = 0; i < N_Z; i++) c->z[i] += c->newton_dz[i];
                 return 0;
             }
@@ -206,7 +210,8 @@ static int newton(Instance *c, const double *x) {
             memcpy(c->newton_trial, c->z, sizeof c->z);
             double lambda = step_limit(c->z, c->newton_dz), trial = INFINITY;
             int accepted = 0;
-            for (int halving = 0; halving < 12 && !accepted; halving++, lambda *= 0.5) {
+            for (int halving = 0; halving < 12 && !accepted; halving++) {
+                if (halving > 0) lambda *= 0.5;
                 for (int i = 0; i < N_Z; i++) c->z[i] = c->newton_trial[i] + lambda * c->newton_dz[i];
                 call4(c, model_resid, x, c->newton_r, c->newton_J);
                 trial = residual_norm(c->newton_r);
@@ -214,6 +219,7 @@ static int newton(Instance *c, const double *x) {
             }
             if (!accepted) break;
             norm = trial;
+            last_step = lambda == 1.0 ? step : INFINITY; /* a damped step says nothing of the rate */
         }
         snprintf(c->failure, sizeof c->failure,
                  "the algebraic loop in %s did not converge at t = %g s (residual norm %g)",
