@@ -307,6 +307,38 @@ def test_evaporator_limit_acts_on_speed(defaults):
     assert max(held) - min(held) < 1e-9
 
 
+def test_frost_cutout_cycles_the_evaporator_branch(defaults):
+    """At minimum speed the evaporator loop cannot stop a lightly loaded evaporator from cooling
+    down: below T_evaporator_cutout (2 °C) TXV1 closes after its dwell, stays closed while the
+    evaporator is below 5 °C and opens again above it (after the closed dwell)."""
+    p = defaults
+    ctl = ThermalController(p)
+    warm, cold, thawed = K(6.0), K(1.5), K(5.5)
+    opening = run(ctl, 5, K(30.0), K(32.0), T_ev=warm)
+    assert [o.state for o in opening] == [State.CABIN] * 5
+    outs = run(ctl, int(p.cabin_min_open), K(30.0), K(32.0), T_ev=cold)
+    assert outs[0].frost_cutout and outs[0].cabin_demand
+    open_s = 5 + [o.state for o in outs].index(State.OFF)
+    assert open_s == p.cabin_min_open                                # closed once the dwell is over
+    assert not outs[-1].compressor_on
+    # still cold, then between the cut-out and the set point: the latch holds
+    outs = run(ctl, 60, K(30.0), K(32.0), T_ev=cold) + run(ctl, 60, K(30.0), K(32.0), T_ev=K(4.0))
+    assert all(o.state is State.OFF and o.frost_cutout for o in outs)
+    outs = run(ctl, 2, K(30.0), K(32.0), T_ev=thawed)
+    assert not outs[0].frost_cutout and outs[0].state is State.CABIN
+    # with the battery in demand the compressor keeps running for the chiller
+    ctl = ThermalController(p)
+    run(ctl, 5, K(30.0), K(36.0), T_ev=warm)
+    outs = run(ctl, int(p.cabin_min_open) + 5, K(30.0), K(36.0), T_ev=cold)
+    assert outs[-1].state is State.BATTERY and outs[-1].compressor_on
+
+
+def test_frost_cutout_does_not_act_while_the_evaporator_branch_is_shut(defaults):
+    ctl = ThermalController(defaults)
+    outs = run(ctl, 10, K(20.0), K(36.0), T_ev=K(0.0))  # only the battery is cooled
+    assert all(o.state is State.BATTERY and not o.frost_cutout for o in outs)
+
+
 def test_chiller_limit_acts_on_speed_when_only_the_battery_is_cooled(defaults):
     p = defaults
     ctl = ThermalController(p)

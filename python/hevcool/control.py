@@ -33,7 +33,11 @@ demand subject to minimum dwell times::
     cabin demand    on when T_cabin > T_cabin_high (23 °C), off when T_cabin < T_cabin_low (22 °C)
     battery demand  on when T_battery > T_battery_high (35 °C), off below T_battery_low (30 °C)
 
-    TXV1 (evaporator branch) follows the cabin demand, TXV2 (chiller branch) the battery demand;
+    frost cut-out   on when T_evaporator < T_evaporator_cutout (2 °C) while TXV1 is open,
+                    off when T_evaporator > T_evaporator_min (5 °C)
+
+    TXV1 (evaporator branch) follows the cabin demand unless the frost cut-out is on, TXV2
+    (chiller branch) the battery demand;
     a valve stays open at least *_min_open and closed at least *_min_closed seconds, and a closed
     valve may only open while the compressor runs or once it has been off compressor_min_off s.
     compressor on  <=>  TXV1 or TXV2 open
@@ -56,7 +60,7 @@ The operating state is the pair of valve flags (TXV1, TXV2)::
 
 i.e. OFF, CABIN, BATTERY and BOTH are the four corners of a square whose edges are the switching
 of one branch; a diagonal is taken when both branches switch in the same step. The hysteresis
-bands keep the valve events (which cost the FMU solver a re-initialisation; the paper notes that
+bands keep the valve events (which cost the FMU solver a restart; the paper notes that
 hot runs are slower because of them) to one pair per band crossing, and the dwell times bound the
 event rate even with noisy temperatures.
 
@@ -65,7 +69,11 @@ Compressor speed (Figure 16(a))
 * CABIN: ``speed = min(cabin demand, evaporator PI)``. The evaporator PI acts on
   ``T_evaporator - T_evaporator_min`` (5 °C): it raises the speed while the evaporator is warmer
   than 5 °C and lowers it when it gets colder, so the evaporator stays at or above 5 °C (frost
-  protection). The cabin demand is a proportional demand, ``speed_min + cabin_demand_gain *
+  protection). At minimum speed the loop can slow the compressor no further: with a small load
+  (mild day, minimum blower) the evaporator keeps cooling down, and below
+  ``T_evaporator_cutout`` the frost cut-out closes TXV1 until the evaporator is back above 5 °C
+  (thermostatic cycling, as evaporator-sensor controls do; the dwell times bound its rate).
+  The cabin demand is a proportional demand, ``speed_min + cabin_demand_gain *
   (T_cabin - T_cabin_low)``, which asks for the maximum speed above the band and falls to the
   minimum speed at its lower edge, so the compressor slows down as the cabin approaches the point
   where it is switched off. A min-select of a demand against a limit loop is the usual override
@@ -223,6 +231,9 @@ class ControllerParams:
     """rad/s. Speed sent while the compressor is off (0, or a numerical offset)."""
     T_evaporator_min: float
     """K. Evaporator temperature the compressor holds at or above while the cabin is cooled."""
+    T_evaporator_cutout: float
+    """K. Frost cut-out: TXV1 closes below this evaporator temperature (until it is back above
+    ``T_evaporator_min``)."""
     T_chiller_min: float
     """K. Chiller temperature the compressor holds at or above while only the battery is cooled."""
     evaporator_kp: float
@@ -279,6 +290,8 @@ class ControllerParams:
             need(getattr(self, name) >= 0.0, f"{name} must be >= 0, got {getattr(self, name)}")
         for name in ("T_evaporator_min", "T_chiller_min"):
             need(getattr(self, name) > 0.0, f"{name} must be > 0, got {getattr(self, name)}")
+        need(0.0 < self.T_evaporator_cutout < self.T_evaporator_min,
+             "need 0 < T_evaporator_cutout < T_evaporator_min")
         need(0.0 < self.compressor_speed_min < self.compressor_speed_max,
              "need 0 < compressor_speed_min < compressor_speed_max")
         need(self.compressor_speed_off < self.compressor_speed_min,
@@ -301,7 +314,7 @@ _UNITS = {
     "battery_min_closed": "s", "compressor_min_off": "s",
     "compressor_speed_min": "rad/s", "compressor_speed_max": "rad/s",
     "compressor_speed_off": "rad/s",
-    "T_evaporator_min": "K", "T_chiller_min": "K",
+    "T_evaporator_min": "K", "T_evaporator_cutout": "K", "T_chiller_min": "K",
     "evaporator_kp": "(rad/s)/K", "evaporator_ki": "(rad/s)/(K s)",
     "chiller_kp": "(rad/s)/K", "chiller_ki": "(rad/s)/(K s)",
     "cabin_demand_gain": "(rad/s)/K",
@@ -531,6 +544,8 @@ class ControlOutput:
     """Cabin demand latch (may differ from ``txv1_open`` during a dwell time)."""
     battery_demand: bool
     """Battery demand latch (may differ from ``txv2_open`` during a dwell time)."""
+    frost_cutout: bool
+    """Frost cut-out latch: TXV1 is kept closed (or closes after its dwell time)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -554,7 +569,7 @@ class ThermalController:
     """
 
     __slots__ = ("_params", "_evaporator_pi", "_chiller_pi", "_blower_pi", "_cabin_demand",
-                 "_battery_demand", "_txv1", "_txv2", "_compressor_on", "_t_txv1", "_t_txv2",
+                 "_battery_demand", "_frost_cutout", "_txv1", "_txv2", "_compressor_on", "_t_txv1", "_t_txv2",
                  "_t_compressor", "_blower_active", "_recirculating", "_last")
 
     def __init__(self, params: ControllerParams | None = None):
@@ -574,6 +589,7 @@ class ThermalController:
         p = self._params
         self._cabin_demand = False
         self._battery_demand = False
+        self._frost_cutout = False
         self._txv1 = False
         self._txv2 = False
         self._compressor_on = False
@@ -608,8 +624,9 @@ class ThermalController:
 
         Parameters: ``dt_s`` step length (s, > 0); cabin air temperature, battery (average)
         temperature, evaporator temperature (air-off/fin sensor) and chiller temperature (coolant
-        at the chiller outlet), all in K. The evaporator and chiller temperatures are only used
-        while their loop runs (and for bumpless tracking), so any finite value will do otherwise.
+        at the chiller outlet), all in K. The evaporator and chiller temperatures are used while
+        their loop runs (and for bumpless tracking); the evaporator temperature also sets and
+        clears the frost cut-out.
         """
         if not dt_s > 0.0 or dt_s == math.inf:
             raise ValueError(f"ThermalController.step: dt_s must be a positive finite number, "
@@ -627,20 +644,25 @@ class ThermalController:
         self._t_txv2 += dt_s
         self._t_compressor += dt_s
 
-        # 2. demand latches (hysteresis)
+        # 2. demand latches and the frost cut-out (hysteresis)
         cabin_demand = p.ac_enabled and hysteresis(self._cabin_demand, T_cabin_K,
                                                    p.T_cabin_low, p.T_cabin_high)
         battery_demand = p.battery_cooling_enabled and hysteresis(
             self._battery_demand, T_battery_K, p.T_battery_low, p.T_battery_high)
         self._cabin_demand = cabin_demand
         self._battery_demand = battery_demand
+        if self._txv1 and T_evaporator_K < p.T_evaporator_cutout:
+            self._frost_cutout = True
+        elif T_evaporator_K > p.T_evaporator_min:
+            self._frost_cutout = False
+        cabin_cooling = cabin_demand and not self._frost_cutout
 
         # 3. valves follow their demand subject to the dwell times; a closed valve may open only
         #    while the compressor runs or after its minimum off time
         was_on = self._compressor_on
         may_start = was_on or self._t_compressor >= p.compressor_min_off - _EPS_TIME
         txv1 = self._txv1
-        if cabin_demand != txv1:
+        if cabin_cooling != txv1:
             if txv1:
                 if self._t_txv1 >= p.cabin_min_open - _EPS_TIME:
                     txv1 = False
@@ -722,6 +744,7 @@ class ThermalController:
             compressor_limit=limit,
             cabin_demand=cabin_demand,
             battery_demand=battery_demand,
+            frost_cutout=self._frost_cutout,
         )
         self._last = out
         return out
