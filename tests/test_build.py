@@ -1,5 +1,7 @@
 """The Modelica -> FMU builder, on small models whose solutions are known exactly."""
 
+import os
+import shutil
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -10,7 +12,7 @@ from fmpy.validation import validate_fmu
 from scipy.linalg import expm
 
 from hevcool import build
-from hevcool.fmu import FMUError, FMUModel, simulate
+from hevcool.fmu import FMUError, FMUInstances, FMUModel, simulate
 
 LIBRARY = __import__("pathlib").Path(__file__).parent / "modelica" / "BuildTests"
 
@@ -167,6 +169,29 @@ def test_several_instances_in_one_process(fmus):
     assert abs(a.get(["T1"])[0] - ta) < 1e-3 and abs(b.get(["T1"])[0] - tb) < 1e-3
     a.close()
     b.close()
+
+
+def test_instance_pool_resets_reuses_and_reloads(fmus, tmp_path):
+    fmu = tmp_path / "RC.fmu"
+    shutil.copy(fmus["RCNetwork"], fmu)
+    t = np.arange(0.0, 101.0)
+    with FMUInstances() as pool:
+        first = pool.acquire(fmu, parameters={"C1": 250.0})
+        first.initialize()
+        for _ in range(50):
+            first.step(1.0)
+        again = pool.acquire(fmu)  # reset: default parameters, time 0, fresh state
+        assert again is first and again.time == 0.0
+        again.initialize()
+        for _ in range(100):
+            again.step(1.0)
+        assert abs(again.get(["T1"])[0] - rc_exact(t, np.full_like(t, 310.0))[-1]) < 1e-3
+        stat = fmu.stat()
+        os.utime(fmu, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))  # a rebuilt FMU is loaded afresh
+        assert pool.acquire(fmu) is not first
+        fmu.unlink()
+        with pytest.raises(FileNotFoundError, match="RC.fmu does not exist"):
+            pool.acquire(fmu)
 
 
 def test_modifier_values_resolve_in_the_enclosing_scope(fmus):

@@ -259,13 +259,11 @@ class FMUInstances:
 
     def acquire(self, path, parameters: Mapping[str, float] | None = None, tolerance: float = 1e-6) -> FMUModel:
         path = Path(path).resolve()
-        if not path.is_file():
-            raise FileNotFoundError(f"FMU {path} does not exist: run `make build-fmus`")
-        stat = path.stat()
-        stamp = (stat.st_mtime_ns, stat.st_size)
+        stat = path.stat() if path.is_file() else None
+        stamp = (stat.st_mtime_ns, stat.st_size) if stat else None
         kept = self._models.pop(path, None)
         if kept is not None:
-            if kept[0] == stamp:
+            if stamp is not None and kept[0] == stamp:
                 try:
                     kept[1].reset(parameters, tolerance)
                     self._models[path] = kept
@@ -273,7 +271,7 @@ class FMUInstances:
                 except FMUError:
                     pass  # e.g. a parameter out of range: raise it from a fresh instance below
             kept[1].close()
-        model = FMUModel(path, parameters=parameters, tolerance=tolerance)
+        model = FMUModel(path, parameters=parameters, tolerance=tolerance)  # names a missing file
         self._models[path] = (stamp, model)
         return model
 
