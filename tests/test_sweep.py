@@ -528,3 +528,34 @@ def test_powertrain_sweep_over_vehicle_mass(tmp_path):
     direct = run_powertrain("WLTC", with_value(load_vehicle(), "vehicle.test_mass_kg", 2700.0))
     assert fuel[2] == direct.attrs["summary"]["fuel_l_per_100km_soc_corrected"]   # bit-identical
     assert t["distance_km"].between(23.0, 23.5).all()
+
+
+def test_fmu_cases_are_identical_serially_and_in_worker_processes(tmp_path, project_fmus):
+    """The default case function with the real FMUs on the first 200 s of the WLTC: in this
+    process, where each case reuses (resets) the FMU instances of the one before, in two worker
+    processes, each keeping its own instances, and run directly on freshly loaded FMUs."""
+    from hevcool import cosim
+    from hevcool.cosim import Climate, CoSimulation, RunOptions
+    from hevcool.cycles import load_cycle
+
+    head = load_cycle("WLTC").head(200.0)
+    cycle_csv = tmp_path / "wltc_head.csv"
+    cycle_csv.write_text("time_s,speed_kmh\n" + "".join(
+        f"{t!r},{v!r}\n" for t, v in zip(head.time_s.tolist(), head.speed_kmh.tolist())))
+    cases = define_grid(cycle=[str(cycle_csv)], ambient_C=[25, 40], solar_W_m2=[0, 1000])
+    tables = {}
+    for name, options in {"serial": dict(executor="serial"),
+                          "processes": dict(executor="processes", workers=2)}.items():
+        result = run_sweep(cases, tmp_path / name, plots=False, **options)
+        assert (result.table["status"] == "ok").all(), result.table["error"].tolist()
+        tables[name] = result.table
+    pd.testing.assert_frame_equal(_values(tables["processes"]), _values(tables["serial"]), check_exact=True)
+    kept = [model for _, model in cosim._CASE_INSTANCES._models.values()]
+    assert sorted(m.path.stem for m in kept) == ["Cabin", "ThermalSystem"]  # one instance of each, reused
+    last = cases[-1]
+    fresh = CoSimulation(load_cycle(cycle_csv), Climate(last["ambient_C"] + 273.15, last["solar_W_m2"],
+                                                        last["rh_percent"] / 100.0), RunOptions(ac=True),
+                         fmus={name: project_fmus[name] for name in cosim.FMU_NAMES}).run().summary
+    row = tables["serial"].set_index("case_id").loc[case_id(last)]
+    for key in ("fuel_l_per_100km_soc_corrected", "compressor_electric_kWh", "cabin_final_C", "battery_max_C"):
+        assert row[key] == fresh[key], key
