@@ -13,7 +13,7 @@ import platform
 import time
 from pathlib import Path
 
-__all__ = ["PAPER_TIMES_S", "scenarios", "run_benchmarks", "main"]
+__all__ = ["PAPER_TIMES_S", "TARGETS_S", "scenarios", "run_benchmarks", "main"]
 
 #: Table 5 of the paper (Core i7-2600, 16 GB): simulation times in s
 PAPER_TIMES_S = {
@@ -23,6 +23,12 @@ PAPER_TIMES_S = {
     "full model NEDC hot": 314.0,
     "full model WLTC mild": 346.0,
     "full model WLTC hot": 431.0,
+}
+
+#: Targets of issue 5 on the project's 2-core machine: wall time in s at most
+TARGETS_S = {
+    "powertrain WLTC": 0.05,
+    "full model WLTC hot": 1.0,
 }
 
 
@@ -120,6 +126,9 @@ def run_benchmarks(repeat: int = 5) -> dict:
         if name in PAPER_TIMES_S:
             entry["paper_s"] = PAPER_TIMES_S[name]
             entry["speed_up_vs_paper"] = PAPER_TIMES_S[name] / min(times)
+        if name in TARGETS_S:
+            entry["target_s"] = TARGETS_S[name]
+            entry["target_met"] = min(times) <= TARGETS_S[name]
         results[name] = entry
     return results
 
@@ -143,7 +152,10 @@ def main(argv=None) -> int:
         ratio = f"{r['speed_up_vs_paper']:.0f}x" if "speed_up_vs_paper" in r else ""
         if "speed_up_vs_1_worker" in r:
             ratio = f"{r['speed_up_vs_1_worker']:.2f}x vs 1"
-        print(f"{name:42s} {r['wall_time_s']:9.3f}s {paper:>8s} {ratio:>9s}")
+        target = ""
+        if "target_s" in r:
+            target = f"  target <= {r['target_s']:g} s: {'met' if r['target_met'] else 'NOT met'}"
+        print(f"{name:42s} {r['wall_time_s']:9.3f}s {paper:>8s} {ratio:>9s}{target}")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"machine": machine(), "results": results}, indent=2) + "\n")

@@ -1,0 +1,38 @@
+"""``make bench`` reporting (the timings themselves are measured by ``make bench``, not tested)."""
+
+import json
+import time
+
+from hevcool import bench
+
+
+def test_report_has_paper_ratios_targets_and_the_machine(monkeypatch, tmp_path, capsys):
+    calls = []
+
+    def scenario(name, seconds):
+        def run():
+            calls.append(name)
+            time.sleep(seconds)
+        return run
+
+    fake = {"powertrain WLTC": scenario("powertrain WLTC", 0.0),
+            "full model WLTC hot": scenario("full model WLTC hot", 0.06),
+            "sweep 4 x NEDC, 1 worker": scenario("1 worker", 0.02),
+            "sweep 4 x NEDC, 2 workers": scenario("2 workers", 0.01)}
+    monkeypatch.setattr(bench, "scenarios", lambda: fake)
+    monkeypatch.setitem(bench.TARGETS_S, "full model WLTC hot", 0.05)
+    out = tmp_path / "bench.json"
+    assert bench.main(["--repeat", "2", "--out", str(out)]) == 0
+    assert calls.count("powertrain WLTC") == 3  # one warm-up and two timed runs
+    report = json.loads(out.read_text())
+    assert set(report["machine"]) >= {"platform", "processor", "cpus", "python"}
+    r = report["results"]
+    hot, powertrain = r["full model WLTC hot"], r["powertrain WLTC"]
+    assert hot["wall_time_s"] >= 0.06 and hot["target_met"] is False and hot["target_s"] == 0.05
+    assert hot["speed_up_vs_paper"] == 431.0 / hot["wall_time_s"]
+    assert powertrain["target_met"] is True and powertrain["paper_s"] == 26.0
+    two = r["sweep 4 x NEDC, 2 workers"]
+    assert two["speed_up_vs_1_worker"] == r["sweep 4 x NEDC, 1 worker"]["wall_time_s"] / two["wall_time_s"]
+    printed = capsys.readouterr().out
+    assert "full model WLTC hot" in printed and "target <= 0.05 s: NOT met" in printed
+    assert [line for line in printed.splitlines() if line.startswith("powertrain WLTC")][0].endswith("s: met")
