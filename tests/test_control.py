@@ -103,6 +103,13 @@ def test_loader_rejects_bad_files(tmp_path, edit, message):
         load_controller_params(_write(tmp_path, bad))
 
 
+def test_loader_names_a_missing_or_broken_file(tmp_path):
+    with pytest.raises(ValueError, match="controller file not found: .*nowhere.toml"):
+        load_controller_params(tmp_path / "nowhere.toml")
+    with pytest.raises(ValueError, match=r"controller.toml: not a valid TOML file"):
+        load_controller_params(_write(tmp_path, "[parameters\n"))
+
+
 def test_loader_requires_source_and_reports_missing(tmp_path):
     text = control.DEFAULT_PARAMS_PATH.read_text()
     start = text.index("[parameters.compressor_min_off]")

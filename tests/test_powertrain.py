@@ -436,6 +436,22 @@ def test_vehicle_file_errors(tmp_path, old, new, fragments):
         assert frag in msg, f"{frag!r} missing from {msg!r}"
 
 
+@pytest.mark.parametrize("content, fragment", [
+    (None, "vehicle file not found"),
+    ("[vehicle\n", "not a valid TOML file"),
+    (b"\xff\xfe[vehicle]", "cannot read the vehicle file"),
+])
+def test_unreadable_vehicle_file_is_named(tmp_path, content, fragment):
+    path = tmp_path / "vehicle.toml"
+    if isinstance(content, bytes):
+        path.write_bytes(content)
+    elif content is not None:
+        path.write_text(content)
+    with pytest.raises(VehicleFileError, match=fragment) as exc:
+        load_vehicle(path)
+    assert str(path) in str(exc.value)
+
+
 def test_every_value_has_provenance(params, raw_toml):
     n_values = sum(len([k for k in table if k != "source"]) for table in raw_toml.values())
     assert len(params.sources) == n_values

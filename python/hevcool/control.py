@@ -144,11 +144,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
 from typing import Any
+
+from .tomlfile import read_toml
 
 __all__ = [
     "AirSource",
@@ -344,8 +345,7 @@ def load_controller_params(path: str | Path | None = None, **overrides: Any) -> 
     an invalid value raises :class:`ValueError` naming the file and the parameter.
     """
     path = Path(path) if path is not None else DEFAULT_PARAMS_PATH
-    with open(path, "rb") as fh:
-        data = tomllib.load(fh)
+    data = read_toml(path, "controller file")
     table = data.get("parameters")
     if not isinstance(table, dict):
         raise ValueError(f"{path}: no [parameters] table")

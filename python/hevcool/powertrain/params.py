@@ -13,10 +13,11 @@ Errors raise :class:`VehicleFileError` naming the file, the ``[table] key`` and 
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any
+
+from ..tomlfile import read_toml
 
 __all__ = [
     "BatteryParams", "BodyParams", "CalibrationSpec", "DriverParams", "DrivelineParams",
@@ -377,14 +378,7 @@ def load_vehicle(path: str | Path | None = None) -> VehicleParams:
             wrong type or out of range, or a value without provenance.
     """
     path = Path(path) if path is not None else default_vehicle_path()
-    try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise VehicleFileError(f"vehicle file not found: {path}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise VehicleFileError(f"cannot read vehicle file {path}: {exc}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise VehicleFileError(f"{path}: invalid TOML: {exc}") from None
+    raw = read_toml(path, "vehicle file", VehicleFileError)
 
     sources: dict[str, str] = {}
     expected = ("meta", "fuel", "vehicle", "driveline", "shift_schedule", "engine", "emachine",

@@ -22,10 +22,11 @@ import hashlib
 import itertools
 import json
 import math
-import tomllib
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
+
+from ..tomlfile import read_toml
 
 __all__ = [
     "AXES", "CLIMATE_RANGES", "DEFAULTS", "VEHICLE_PREFIX", "GridError", "case_id",
@@ -257,14 +258,7 @@ def load_grid_toml(path: str | Path, *, check_vehicle_keys: bool = True) -> list
             value (the message names the file, the key and the value).
     """
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise GridError(f"grid file not found: {path}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise GridError(f"{path}: cannot read the grid file: {exc}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise GridError(f"{path}: not a valid TOML file: {exc}") from None
+    data = read_toml(path, "grid file", GridError)
     for key in data:
         if key != "grid":
             raise GridError(f"{path}: unknown top-level key or table {key!r} "
@@ -293,4 +287,4 @@ def read_grid_ranges(path: str | Path) -> dict[str, Any]:
     errors as in :func:`load_grid_toml`."""
     path = Path(path)
     load_grid_toml(path, check_vehicle_keys=False)       # same errors, naming the file
-    return dict(tomllib.loads(path.read_text(encoding="utf-8"))["grid"])
+    return dict(read_toml(path, "grid file", GridError)["grid"])
