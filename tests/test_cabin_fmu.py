@@ -15,20 +15,17 @@ Tolerances (the FMU integrates with CVODE at the relative tolerance given here, 
 """
 
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import read_model_description
 
+import cabin_analytic
+import cabin_equations as ce
 from hevcool.fmu import FMUModel, simulate
 
 REF = Path(__file__).resolve().parent / "reference"
-sys.path.insert(0, str(REF))
-
-import cabin_analytic  # noqa: E402
-import cabin_equations as ce  # noqa: E402
 
 TOL = 1e-8
 STATES = ["T_air", "W_air", "T_glass", "T_wall", "T_int_up", "T_int_low"]

@@ -8,19 +8,16 @@
 """
 
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+import cabin_analytic
+import cabin_equations as ce
+from hevcool.calibration import cabin as calibration
+
 REF = Path(__file__).resolve().parent / "reference"
-sys.path.insert(0, str(REF))
-
-import cabin_analytic  # noqa: E402
-import cabin_equations as ce  # noqa: E402
-
-from hevcool.calibration import cabin as calibration  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -11,16 +11,14 @@ electric power, and the evaporator, chiller and condenser heat flows).
 """
 
 import csv
-import sys
 from pathlib import Path
 
 import pytest
 
+import refrigeration_steady as steady
 from hevcool.fmu import simulate
 
 REF_DIR = Path(__file__).parent / "reference"
-sys.path.insert(0, str(REF_DIR))
-import refrigeration_steady as steady  # noqa: E402
 
 POINTS_CSV = REF_DIR / "refrigeration_rig_points.csv"
 with open(POINTS_CSV) as _f:
