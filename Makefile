@@ -4,7 +4,7 @@ PY     := $(VENV)/bin/python
 TOOL   ?= pymoca
 OUT    ?= out
 
-.PHONY: setup build-fmus run test test-fast bench clean
+.PHONY: setup build-fmus run test test-fast bench profile clean
 
 setup: $(VENV)/.installed
 
@@ -22,6 +22,10 @@ test: build-fmus
 
 bench: build-fmus
 	$(PY) -m hevcool.bench
+
+SCENARIO ?= full model WLTC hot
+profile: build-fmus
+	$(PY) -m hevcool.bench --profile "$(SCENARIO)"
 
 clean:
 	rm -rf fmus/*.fmu $(OUT)

@@ -3,6 +3,8 @@
 import json
 import time
 
+import pytest
+
 from hevcool import bench
 
 
@@ -36,3 +38,16 @@ def test_report_has_paper_ratios_targets_and_the_machine(monkeypatch, tmp_path, 
     printed = capsys.readouterr().out
     assert "full model WLTC hot" in printed and "target <= 0.05 s: NOT met" in printed
     assert [line for line in printed.splitlines() if line.startswith("powertrain WLTC")][0].endswith("s: met")
+
+
+def test_profile_writes_the_call_tree(monkeypatch, tmp_path):
+    def busy_scenario():
+        sum(i * i for i in range(200_000))
+
+    monkeypatch.setattr(bench, "scenarios", lambda: {"busy": busy_scenario})
+    out = tmp_path / "profile.html"
+    text = bench.profile("busy", out)
+    assert "busy_scenario" in text
+    assert out.read_text().lstrip().lower().startswith("<!doctype html")
+    with pytest.raises(SystemExit, match="unknown scenario 'idle'; known: busy"):
+        bench.profile("idle", out)

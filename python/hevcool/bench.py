@@ -13,7 +13,7 @@ import platform
 import time
 from pathlib import Path
 
-__all__ = ["PAPER_TIMES_S", "TARGETS_S", "scenarios", "run_benchmarks", "main"]
+__all__ = ["PAPER_TIMES_S", "TARGETS_S", "scenarios", "run_benchmarks", "profile", "main"]
 
 #: Table 5 of the paper (Core i7-2600, 16 GB): simulation times in s
 PAPER_TIMES_S = {
@@ -133,6 +133,27 @@ def run_benchmarks(repeat: int = 5) -> dict:
     return results
 
 
+def profile(name: str, out: Path) -> str:
+    """Profile one scenario (after a warm-up run) with pyinstrument: writes an HTML report to
+    ``out`` and returns the call tree as text. FMU time shows as the fmpy calls (``doStep``)."""
+    try:
+        from pyinstrument import Profiler
+    except ImportError:
+        raise SystemExit("profiling needs pyinstrument: pip install 'hevcool[test]' (make setup does)") from None
+    available = scenarios()
+    if name not in available:
+        raise SystemExit(f"unknown scenario {name!r}; known: {', '.join(available)}")
+    run = available[name]
+    run()
+    profiler = Profiler(interval=0.0005)
+    profiler.start()
+    run()
+    profiler.stop()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(profiler.output_html())
+    return profiler.output_text(color=False, unicode=True)
+
+
 def machine() -> dict:
     return {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
             "cpus": os.cpu_count(), "python": platform.python_version()}
@@ -142,7 +163,15 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m hevcool.bench", description=__doc__)
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--out", default="out/bench.json")
+    parser.add_argument("--profile", metavar="SCENARIO",
+                        help="profile this scenario instead (e.g. 'full model WLTC hot'): call tree on "
+                             "stdout, HTML report in out/profile.html")
     args = parser.parse_args(argv)
+    if args.profile:
+        out = Path(args.out).with_name("profile.html")
+        print(profile(args.profile, out))
+        print(f"wrote {out}")
+        return 0
     results = run_benchmarks(args.repeat)
     one, two = results["sweep 4 x NEDC, 1 worker"], results["sweep 4 x NEDC, 2 workers"]
     two["speed_up_vs_1_worker"] = one["wall_time_s"] / two["wall_time_s"]
