@@ -324,7 +324,8 @@ def test_frost_cutout_cycles_the_evaporator_branch(defaults):
     opening = run(ctl, 5, K(30.0), K(32.0), T_ev=warm)
     assert [o.state for o in opening] == [State.CABIN] * 5
     outs = run(ctl, int(p.cabin_min_open), K(30.0), K(32.0), T_ev=cold)
-    assert outs[0].frost_cutout and outs[0].cabin_demand
+    assert outs[0].compressor_limit == "min" and not outs[0].frost_cutout  # the loop slows down first
+    assert outs[1].frost_cutout and outs[1].cabin_demand                  # then, at the minimum, cuts out
     open_s = 5 + [o.state for o in outs].index(State.OFF)
     assert open_s == p.cabin_min_open                                # closed once the dwell is over
     assert not outs[-1].compressor_on
@@ -338,6 +339,17 @@ def test_frost_cutout_cycles_the_evaporator_branch(defaults):
     run(ctl, 5, K(30.0), K(36.0), T_ev=warm)
     outs = run(ctl, int(p.cabin_min_open) + 5, K(30.0), K(36.0), T_ev=cold)
     assert outs[-1].state is State.BATTERY and outs[-1].compressor_on
+
+
+def test_frost_cutout_waits_for_the_minimum_speed(defaults):
+    """An undershoot at high speed (the chiller branch shutting at full speed, say) is the
+    evaporator loop's to answer; the cut-out acts only once the loop is at the minimum speed."""
+    ctl = ThermalController(defaults)
+    run(ctl, 120, K(35.0), K(32.0), T_ev=K(12.0))
+    dip = run(ctl, 3, K(35.0), K(32.0), T_ev=K(1.0))
+    speeds = [o.compressor_speed_rad_s for o in dip]
+    assert all(o.state is State.CABIN and not o.frost_cutout and o.compressor_limit != "min" for o in dip)
+    assert speeds[0] > speeds[1] > speeds[2]
 
 
 def test_frost_cutout_does_not_act_while_the_evaporator_branch_is_shut(defaults):

@@ -33,8 +33,9 @@ demand subject to minimum dwell times::
     cabin demand    on when T_cabin > T_cabin_high (23 °C), off when T_cabin < T_cabin_low (22 °C)
     battery demand  on when T_battery > T_battery_high (35 °C), off below T_battery_low (30 °C)
 
-    frost cut-out   on when T_evaporator < T_evaporator_cutout (2 °C) while TXV1 is open,
-                    off when T_evaporator > T_evaporator_min (5 °C)
+    frost cut-out   on when T_evaporator < T_evaporator_cutout (2 °C) while TXV1 is open and
+                    the compressor runs at its minimum speed, off when T_evaporator >
+                    T_evaporator_min (5 °C)
 
     TXV1 (evaporator branch) follows the cabin demand unless the frost cut-out is on, TXV2
     (chiller branch) the battery demand;
@@ -73,6 +74,8 @@ Compressor speed (Figure 16(a))
   (mild day, minimum blower) the evaporator keeps cooling down, and below
   ``T_evaporator_cutout`` the frost cut-out closes TXV1 until the evaporator is back above 5 °C
   (thermostatic cycling, as evaporator-sensor controls do; the dwell times bound its rate).
+  Above the minimum speed the loop itself answers an undershoot (when the chiller branch shuts
+  at full speed, say), so the cut-out waits for the minimum speed.
   The cabin demand is a proportional demand, ``speed_min + cabin_demand_gain *
   (T_cabin - T_cabin_low)``, which asks for the maximum speed above the band and falls to the
   minimum speed at its lower edge, so the compressor slows down as the cabin approaches the point
@@ -651,7 +654,8 @@ class ThermalController:
             self._battery_demand, T_battery_K, p.T_battery_low, p.T_battery_high)
         self._cabin_demand = cabin_demand
         self._battery_demand = battery_demand
-        if self._txv1 and T_evaporator_K < p.T_evaporator_cutout:
+        at_min_speed = self._last is not None and self._last.compressor_limit == "min"
+        if self._txv1 and at_min_speed and T_evaporator_K < p.T_evaporator_cutout:
             self._frost_cutout = True
         elif T_evaporator_K > p.T_evaporator_min:
             self._frost_cutout = False
