@@ -236,8 +236,8 @@ class ControllerParams:
     T_evaporator_min: float
     """K. Evaporator temperature the compressor holds at or above while the cabin is cooled."""
     T_evaporator_cutout: float
-    """K. Frost cut-out: TXV1 closes below this evaporator temperature (until it is back above
-    ``T_evaporator_min``)."""
+    """K. Frost cut-out: TXV1 closes below this evaporator temperature while the compressor runs
+    at its minimum speed (until the evaporator is back above ``T_evaporator_min``)."""
     T_chiller_min: float
     """K. Chiller temperature the compressor holds at or above while only the battery is cooled."""
     evaporator_kp: float
@@ -572,8 +572,8 @@ class ThermalController:
     """
 
     __slots__ = ("_params", "_evaporator_pi", "_chiller_pi", "_blower_pi", "_cabin_demand",
-                 "_battery_demand", "_frost_cutout", "_txv1", "_txv2", "_compressor_on", "_t_txv1", "_t_txv2",
-                 "_t_compressor", "_blower_active", "_recirculating", "_last")
+                 "_battery_demand", "_frost_cutout", "_txv1", "_txv2", "_compressor_on", "_t_txv1",
+                 "_t_txv2", "_t_compressor", "_blower_active", "_recirculating", "_last")
 
     def __init__(self, params: ControllerParams | None = None):
         self._params = params if params is not None else load_controller_params()

@@ -258,6 +258,10 @@ def load_grid_toml(path: str | Path, *, check_vehicle_keys: bool = True) -> list
             value (the message names the file, the key and the value).
     """
     path = Path(path)
+    return _build(_grid_table(path), f"{path}: [grid] ", check_vehicle_keys)
+
+
+def _grid_table(path: Path) -> dict[str, Any]:
     data = read_toml(path, "grid file", GridError)
     for key in data:
         if key != "grid":
@@ -265,7 +269,7 @@ def load_grid_toml(path: str | Path, *, check_vehicle_keys: bool = True) -> list
                             f"(the file holds one [grid] table)")
     if "grid" not in data or not isinstance(data["grid"], dict):
         raise GridError(f"{path}: no [grid] table")
-    return _build(data["grid"], f"{path}: [grid] ", check_vehicle_keys)
+    return data["grid"]
 
 
 def merge_ranges(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
@@ -286,5 +290,6 @@ def read_grid_ranges(path: str | Path) -> dict[str, Any]:
     """The raw ``[grid]`` table of a TOML file (validated later by :func:`define_grid`);
     errors as in :func:`load_grid_toml`."""
     path = Path(path)
-    load_grid_toml(path, check_vehicle_keys=False)       # same errors, naming the file
-    return dict(read_toml(path, "grid file", GridError)["grid"])
+    table = _grid_table(path)
+    _build(table, f"{path}: [grid] ", check_vehicle_keys=False)   # same errors, naming the file
+    return dict(table)
