@@ -1,5 +1,6 @@
 """Shared fixtures: the project's FMUs, built from source (incrementally) before the tests use them."""
 
+import cabin_equations
 import pytest
 
 from hevcool import build
@@ -9,3 +10,15 @@ from hevcool import build
 def project_fmus():
     """Path of every FMU of the project, by name; builds what is out of date."""
     return {name: build.build_fmu(name)[0] for name in build.FMUS}
+
+
+@pytest.fixture(scope="module")
+def cabin_params():
+    """The cabin parameters of ``data/cabin.toml`` as the reference equations read them."""
+    return cabin_equations.load_parameters()
+
+
+@pytest.fixture(scope="module")
+def cabin_toml():
+    """``data/cabin.toml`` as read by the reference equations (scenarios, calibration)."""
+    return cabin_equations.load_toml()

@@ -36,25 +36,15 @@ def cabin_fmu(project_fmus):
     return project_fmus["Cabin"]
 
 
-@pytest.fixture(scope="module")
-def params():
-    return ce.load_parameters()
-
-
-@pytest.fixture(scope="module")
-def toml():
-    return ce.load_toml()
-
-
 def scenario_inputs(sc):
     return {k: float(sc[k]) for k in ce.INPUT_NAMES}
 
 
-def test_parameter_defaults_equal_parameter_file(cabin_fmu, params):
+def test_parameter_defaults_equal_parameter_file(cabin_fmu, cabin_params):
     """The FMU's parameter start values are the values of cabin.toml (so are the .mo defaults)."""
     md = read_model_description(str(cabin_fmu))
     start = {v.name: v.start for v in md.modelVariables if v.causality == "parameter"}
-    for name, value in params.items():
+    for name, value in cabin_params.items():
         assert name in start, f"parameter {name} missing from the FMU"
         assert math.isclose(float(start[name]), float(value), rel_tol=1e-12), (
             name, start[name], value)
@@ -69,8 +59,8 @@ def test_outputs_cover_every_heat_path(cabin_fmu):
     assert {"phi_air", "T_int_up", "T_int_low", "T_int"} <= outputs
 
 
-def test_matches_analytic_rc_network(cabin_fmu, params):
-    p = dict(params, constantCoefficients=True, **cabin_analytic.RC_START)
+def test_matches_analytic_rc_network(cabin_fmu, cabin_params):
+    p = dict(cabin_params, constantCoefficients=True, **cabin_analytic.RC_START)
     u = dict(cabin_analytic.RC_INPUTS)
     df = simulate(cabin_fmu, 7200.0, inputs=u, outputs=STATES, step=60.0, tolerance=TOL,
                   parameters=dict(constantCoefficients=1.0, **cabin_analytic.RC_START))
@@ -80,13 +70,13 @@ def test_matches_analytic_rc_network(cabin_fmu, params):
     assert err[:, 1].max() < 1e-6
 
 
-def test_moist_air_matches_reference(cabin_fmu, params):
+def test_moist_air_matches_reference(cabin_fmu, cabin_params):
     """W_amb from (T_amb, phi_amb) and phi_air from (T_air, W_air) over the cabin's range.
 
     The FMU evaluates the fit of HEVCooling.Media.MoistAir, the reference CoolProp's IAPWS-95
     saturation pressure with the same relations; the fit agrees with CoolProp to about 1e-9.
     """
-    p_atm = params["p_atm"]
+    p_atm = cabin_params["p_atm"]
     cases = [(T, phi) for T in (278.15, 293.15, 303.15, 316.15, 333.15, 348.15)
              for phi in (0.1, 0.6, 1.0)]
     with FMUModel(cabin_fmu, tolerance=TOL) as fmu:
@@ -101,9 +91,9 @@ def test_moist_air_matches_reference(cabin_fmu, params):
             assert abs(phi_air / want - 1) < 1e-7, (T_air, W_air, phi_air, want)
 
 
-def test_energy_balance(cabin_fmu, params, toml):
+def test_energy_balance(cabin_fmu, cabin_params, cabin_toml):
     """Pull-down from a hot cabin with stepped irradiance, speed and vent flow, 1 h."""
-    u0 = scenario_inputs(toml["scenarios"]["pull_down"])
+    u0 = scenario_inputs(cabin_toml["scenarios"]["pull_down"])
 
     def inputs(t):
         u = dict(u0)
@@ -133,11 +123,11 @@ def test_energy_balance(cabin_fmu, params, toml):
             E_in += 0.5 * dt * (a[6:14].sum() + b[6:14].sum())
             L_in += 0.5 * dt * (a[14:].sum() + b[14:].sum())
             t += dt
-    C = ce.heat_capacities(params)
+    C = ce.heat_capacities(cabin_params)
     dE = float(C @ (b[:6] - first[:6]))
     assert abs(dE) > 1e6
     assert abs(dE - E_in) <= 0.005 * abs(dE), (dE, E_in)
-    dL = params["rho_air"] * params["V_air"] * params["h_fg"] * (b[1] - first[1])
+    dL = cabin_params["rho_air"] * cabin_params["V_air"] * cabin_params["h_fg"] * (b[1] - first[1])
     assert abs(dL - L_in) <= 0.005 * abs(dL), (dL, L_in)
 
 
@@ -158,9 +148,9 @@ def _compare(df, ref):
         assert err < tol, f"{name}: max deviation {err:.3g} from the reference (tolerance {tol:g})"
 
 
-def test_hot_soak_matches_reference(cabin_fmu, toml):
+def test_hot_soak_matches_reference(cabin_fmu, cabin_toml):
     ref = ce.load_trace(REF / "cabin_hot_soak.csv")
-    sc = toml["scenarios"]["hot_soak"]
+    sc = cabin_toml["scenarios"]["hot_soak"]
     u = scenario_inputs(sc)
     W = ce.humidity_ratio(u["T_amb"], u["phi_amb"], 101325.0)
     start = dict(T_air_start=u["T_amb"], W_air_start=W, T_glass_start=u["T_amb"],
@@ -172,9 +162,9 @@ def test_hot_soak_matches_reference(cabin_fmu, toml):
     _compare(df, ref)
 
 
-def test_pull_down_matches_reference(cabin_fmu, toml):
+def test_pull_down_matches_reference(cabin_fmu, cabin_toml):
     ref = ce.load_trace(REF / "cabin_pull_down.csv")
-    u = scenario_inputs(toml["scenarios"]["pull_down"])
+    u = scenario_inputs(cabin_toml["scenarios"]["pull_down"])
     x0 = ref.iloc[0]
     start = {n + "_start": float(x0[n]) for n in STATES}
     outputs = [c for c in ref.columns if c != "time"]
@@ -183,6 +173,6 @@ def test_pull_down_matches_reference(cabin_fmu, toml):
     _compare(df.loc[ref["time"].to_numpy()], ref)
     # time to 24 degC against the event-located reference time of the calibration
     T = df["T_air"].to_numpy()
-    target = toml["calibration"]["targets"]["T_air_pull_down_end"]["value"]
+    target = cabin_toml["calibration"]["targets"]["T_air_pull_down_end"]["value"]
     t24 = float(np.interp(-target, -T, df.index.to_numpy()))
-    assert abs(t24 - toml["calibration"]["result"]["t_pull_down"]) < 5.0, t24
+    assert abs(t24 - cabin_toml["calibration"]["result"]["t_pull_down"]) < 5.0, t24

@@ -20,23 +20,13 @@ from hevcool.calibration import cabin as calibration
 REF = Path(__file__).resolve().parent / "reference"
 
 
-@pytest.fixture(scope="module")
-def params():
-    return ce.load_parameters()
-
-
-@pytest.fixture(scope="module")
-def toml():
-    return ce.load_toml()
-
-
 def rc_case(params):
     p = dict(params, constantCoefficients=True, **cabin_analytic.RC_START)
     return p, dict(cabin_analytic.RC_INPUTS), ce.initial_state(p)
 
 
-def test_reference_equals_analytic_rc_network(params):
-    p, u, x0 = rc_case(params)
+def test_reference_equals_analytic_rc_network(cabin_params):
+    p, u, x0 = rc_case(cabin_params)
     times = np.linspace(0.0, 7200.0, 25)
     exact = cabin_analytic.solution(p, u, x0, times)
     res = ce.simulate(p, lambda t: u, x0, times[-1], t_eval=times)
@@ -49,9 +39,9 @@ def test_reference_equals_analytic_rc_network(params):
     assert np.ptp(exact[:, 4]) > 20.0
 
 
-def test_rc_network_varies_with_every_coefficient(params):
+def test_rc_network_varies_with_every_coefficient(cabin_params):
     """Sanity of the analytic test itself: a 10 % change of any conductance shows up."""
-    p, u, x0 = rc_case(params)
+    p, u, x0 = rc_case(cabin_params)
     base = cabin_analytic.solution(p, u, x0, [1800.0])
     for name in ("h_out_0", "h_in_0", "R_glass", "R_wall", "ach_0", "F_glass_int"):
         q = dict(p, **{name: 1.1 * p[name]})
@@ -64,12 +54,12 @@ def _boundary(hf):
             + hf["Q_flow_vent_sen"] + hf["Q_flow_leak_sen"])
 
 
-def test_reference_energy_balance(params, toml):
+def test_reference_energy_balance(cabin_params, cabin_toml):
     """Stored sensible energy changes by the integral of the boundary flows (pull-down)."""
     from scipy.integrate import quad
 
-    p = params
-    u = calibration.scenario_inputs(toml["scenarios"]["pull_down"])
+    p = cabin_params
+    u = calibration.scenario_inputs(cabin_toml["scenarios"]["pull_down"])
     x0 = np.array([333.15, 0.0335, 328.15, 335.15, 339.15, 333.15])
     res = ce.simulate(p, lambda t: u, x0, 3600.0)
     C = ce.heat_capacities(p)
@@ -86,35 +76,35 @@ def test_reference_energy_balance(params, toml):
     assert abs(dL - L_in) < 1e-6 * abs(dL)
 
 
-def test_calibration_targets_met(params, toml):
-    result = calibration.evaluate(ce, params, toml)
-    targets = toml["calibration"]["targets"]
+def test_calibration_targets_met(cabin_params, cabin_toml):
+    result = calibration.evaluate(ce, cabin_params, cabin_toml)
+    targets = cabin_toml["calibration"]["targets"]
     for name in ("T_air_hot_soak", "t_pull_down"):
         t = targets[name]
         assert abs(result[name] - t["value"]) <= t["tolerance"], (name, result[name])
     # the stored result is the one the current parameters give
-    stored = toml["calibration"]["result"]
+    stored = cabin_toml["calibration"]["result"]
     assert math.isclose(stored["T_air_hot_soak"], result["T_air_hot_soak"], abs_tol=1e-3)
     assert math.isclose(stored["t_pull_down"], result["t_pull_down"], abs_tol=0.5)
 
 
-def test_calibrated_factors_within_bounds(params, toml):
-    for name, prior in toml["calibration"]["priors"].items():
-        assert prior["lower"] <= params[name] <= prior["upper"], name
+def test_calibrated_factors_within_bounds(cabin_params, cabin_toml):
+    for name, prior in cabin_toml["calibration"]["priors"].items():
+        assert prior["lower"] <= cabin_params[name] <= prior["upper"], name
 
 
-def test_modelica_defaults_equal_parameter_file(toml):
-    assert calibration.check_modelica(toml) == []
+def test_modelica_defaults_equal_parameter_file(cabin_toml):
+    assert calibration.check_modelica(cabin_toml) == []
 
 
 @pytest.mark.parametrize("name", ["cabin_hot_soak.csv", "cabin_pull_down.csv"])
-def test_reference_traces_made_with_current_parameters(name, params):
+def test_reference_traces_made_with_current_parameters(name, cabin_params):
     lines = (REF / name).read_text().splitlines()
     head = [line for line in lines if line.startswith("#")]
     assert any("solve_ivp" in line and "rtol 1e-10" in line for line in head)
     (line,) = [line for line in head if line.startswith("# parameters:")]
     stated = dict(item.split("=", 1) for item in line.split(", ")[1:])
-    for key, value in params.items():
+    for key, value in cabin_params.items():
         if key.endswith("_start"):
             continue
         assert key in stated, key
@@ -123,12 +113,12 @@ def test_reference_traces_made_with_current_parameters(name, params):
         ), (key, stated[key], value)
 
 
-def test_reference_trace_reproducible(params, toml):
+def test_reference_trace_reproducible(cabin_params, cabin_toml):
     """The hot-soak CSV is what the reference equations give (re-solved at rtol 1e-8)."""
     data = ce.load_trace(REF / "cabin_hot_soak.csv")
-    u = calibration.scenario_inputs(toml["scenarios"]["hot_soak"])
-    x0 = calibration.hot_soak_initial_state(ce, toml)
+    u = calibration.scenario_inputs(cabin_toml["scenarios"]["hot_soak"])
+    x0 = calibration.hot_soak_initial_state(ce, cabin_toml)
     t = data["time"].to_numpy()
-    res = ce.simulate(params, lambda _t: u, x0, float(t[-1]), t_eval=t, rtol=1e-8)
+    res = ce.simulate(cabin_params, lambda _t: u, x0, float(t[-1]), t_eval=t, rtol=1e-8)
     for i, n in enumerate(ce.STATE_NAMES):
         assert np.abs(res.y[i] - data[n].to_numpy()).max() < (1e-8 if n == "W_air" else 1e-4), n
