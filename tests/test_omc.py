@@ -72,8 +72,8 @@ def test_omc_error_is_quoted(tmp_path):
     (lib / "package.mo").write_text('package Broken\n  model M\n    Real x;\n  equation\n'
                                     '    der(x) = -y;\n  end M;\nend Broken;\n')
     with pytest.raises(OMCError, match=r"omc failed to build Broken\.M: .*Error.*\by\b.*\(log: .*M\.omc\.log\)"):
-        build_with_omc("Broken.M", "M", lib, tmp_path / "out" / "M.fmu")
-    assert "Error" in (tmp_path / "out" / "M.omc.log").read_text()
+        build_with_omc("Broken.M", "M", lib, tmp_path / "M.fmu")
+    assert "Error" in (tmp_path / "M.omc.log").read_text()
 
 
 def test_missing_library_is_one_line_error(tmp_path):

@@ -246,7 +246,11 @@ def function(within: str, name: str, description: str, inputs, outputs, body: Bo
     lines.append("algorithm")
     lines.extend(body.lines)
     info = info.replace('"', "'")
-    lines.append(f'  annotation(smoothOrder = 1, Documentation(info = "<html>{info}</html>"));')
+    # Inline = false for bodies of several statements: inlined, their shared intermediates become
+    # one expression tree, and omc builds and differentiates that tree for every equation that calls
+    # them in its tearing (Refrigeration translated in 0.8 s instead of more than 25 min).
+    inline = "Inline = false, " if body.locals else ""
+    lines.append(f'  annotation({inline}smoothOrder = 1, Documentation(info = "<html>{info}</html>"));')
     lines.append(f"end {name};")
     return "\n".join(lines) + "\n"
 

@@ -17,5 +17,5 @@ algorithm
   pws := exp(lnpws);
   pv := phi*pws;
   X := 0.621945*pv/max(p - pv, 1000.0);
-  annotation(smoothOrder = 1, Documentation(info = "<html>X = 0.621945*phi*p_ws/(p - phi*p_ws). Saturation pressure fitted to CoolProp 'Water' (IAPWS-95, over liquid water) for 0.01 to 100 degC; below, ln(p_ws) continues linearly in 1/T (supercooled water, no ice); no enhancement factor. </html>"));
+  annotation(Inline = false, smoothOrder = 1, Documentation(info = "<html>X = 0.621945*phi*p_ws/(p - phi*p_ws). Saturation pressure fitted to CoolProp 'Water' (IAPWS-95, over liquid water) for 0.01 to 100 degC; below, ln(p_ws) continues linearly in 1/T (supercooled water, no ice); no enhancement factor. </html>"));
 end X_pTphi;

@@ -13,5 +13,5 @@ algorithm
   lnpws := 9.027245334656 + lnpws_x*((-2.559129371054) + lnpws_x*((-0.05575357616589) + lnpws_x*(0.003886130874502 + lnpws_x*(6.75579311314e-05 + lnpws_x*((-0.0001701227864448) + lnpws_x*(2.810308195461e-05 + lnpws_x*((-5.542646279043e-06) + lnpws_x*((-4.889846076813e-07))))))))) + ((-2.559129371054) + lnpws_x*((-0.1115071523318) + lnpws_x*(0.01165839262351 + lnpws_x*(0.0002702317245256 + lnpws_x*((-0.0008506139322242) + lnpws_x*(0.0001686184917277 + lnpws_x*((-3.87985239533e-05) + lnpws_x*((-3.911876861451e-06)))))))))*(tau - lnpws_x);
   pws := exp(lnpws);
   p := pws;
-  annotation(smoothOrder = 1, Documentation(info = "<html>ln(p_ws) = polynomial of degree 8 in scaled 1/T. Saturation pressure fitted to CoolProp 'Water' (IAPWS-95, over liquid water) for 0.01 to 100 degC; below, ln(p_ws) continues linearly in 1/T (supercooled water, no ice); no enhancement factor. </html>"));
+  annotation(Inline = false, smoothOrder = 1, Documentation(info = "<html>ln(p_ws) = polynomial of degree 8 in scaled 1/T. Saturation pressure fitted to CoolProp 'Water' (IAPWS-95, over liquid water) for 0.01 to 100 degC; below, ln(p_ws) continues linearly in 1/T (supercooled water, no ice); no enhancement factor. </html>"));
 end p_ws;

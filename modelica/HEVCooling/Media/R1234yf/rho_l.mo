@@ -19,5 +19,5 @@ algorithm
   rl_ln := 6.991060415256 + rl_ln_x*((-0.2068873657175) + rl_ln_x*((-0.04848955758461) + rl_ln_x*((-0.02134586439962) + rl_ln_x*((-0.009974463906908) + rl_ln_x*((-0.00353350691488) + rl_ln_x*((-0.001217872168639) + rl_ln_x*((-0.002323170547689) + rl_ln_x*((-0.001418083431688))))))))) + ((-0.2068873657175) + rl_ln_x*((-0.09697911516923) + rl_ln_x*((-0.06403759319887) + rl_ln_x*((-0.03989785562763) + rl_ln_x*((-0.0176675345744) + rl_ln_x*((-0.007307233011837) + rl_ln_x*((-0.01626219383382) + rl_ln_x*((-0.0113446674535)))))))))*(rl_eta - rl_ln_x);
   rl := exp(rl_ln);
   rho := rl;
-  annotation(smoothOrder = 1, Documentation(info = "<html>Form: rho_l(p) = exp(R(eta)), eta = scaled h_l(p), R a polynomial of degree 8 fitted to ln(rho) against h along the saturated-liquid line of CoolProp R1234yf; identical to the liquid density used by rho_ph at x = 0. Range: saturation temperatures -40 to 80 degC (p = 0.622 to 25.19 bar).</html>"));
+  annotation(Inline = false, smoothOrder = 1, Documentation(info = "<html>Form: rho_l(p) = exp(R(eta)), eta = scaled h_l(p), R a polynomial of degree 8 fitted to ln(rho) against h along the saturated-liquid line of CoolProp R1234yf; identical to the liquid density used by rho_ph at x = 0. Range: saturation temperatures -40 to 80 degC (p = 0.622 to 25.19 bar).</html>"));
 end rho_l;

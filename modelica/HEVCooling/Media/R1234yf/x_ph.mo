@@ -18,5 +18,5 @@ algorithm
   hv := 367904.1980738 + hv_x*(37018.20984492 + hv_x*(5118.459538026 + hv_x*((-3181.137633715) + hv_x*((-4373.272686648) + hv_x*(1431.2673748 + hv_x*(3000.125645335 + hv_x*((-3792.677639413) + hv_x*((-3667.564408195))))))))) + (37018.20984492 + hv_x*(10236.91907605 + hv_x*((-9543.412901146) + hv_x*((-17493.09074659) + hv_x*(7156.336873998 + hv_x*(18000.75387201 + hv_x*((-26548.74347589) + hv_x*((-29340.51526556)))))))))*(u - hv_x);
   hlv := 0.5*((hv + (-hl)) + sqrt((hv + (-hl))*(hv + (-hl)) + 10000.0));
   x := (h + (-hl))/hlv;
-  annotation(smoothOrder = 1, Documentation(info = "<html>x = (h - h_l(p))/(h_v(p) - h_l(p)) with the fits of h_l and h_v; x &lt; 0 subcooled, x &gt; 1 superheated. Range: saturation temperatures -40 to 80 degC (p = 0.622 to 25.19 bar).</html>"));
+  annotation(Inline = false, smoothOrder = 1, Documentation(info = "<html>x = (h - h_l(p))/(h_v(p) - h_l(p)) with the fits of h_l and h_v; x &lt; 0 subcooled, x &gt; 1 superheated. Range: saturation temperatures -40 to 80 degC (p = 0.622 to 25.19 bar).</html>"));
 end x_ph;

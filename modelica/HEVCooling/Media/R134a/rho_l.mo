@@ -19,5 +19,5 @@ algorithm
   rl_ln := 7.09406374906 + rl_ln_x*((-0.1924000235853) + rl_ln_x*((-0.04140818877634) + rl_ln_x*((-0.01631491324214) + rl_ln_x*((-0.00627375632107) + rl_ln_x*((-0.001927312530111) + rl_ln_x*((-0.0007059538548294) + rl_ln_x*((-0.001105564965918) + rl_ln_x*((-0.0006312561515747))))))))) + ((-0.1924000235853) + rl_ln_x*((-0.08281637755268) + rl_ln_x*((-0.04894473972642) + rl_ln_x*((-0.02509502528428) + rl_ln_x*((-0.009636562650553) + rl_ln_x*((-0.004235723128976) + rl_ln_x*((-0.007738954761424) + rl_ln_x*((-0.005050049212598)))))))))*(rl_eta - rl_ln_x);
   rl := exp(rl_ln);
   rho := rl;
-  annotation(smoothOrder = 1, Documentation(info = "<html>Form: rho_l(p) = exp(R(eta)), eta = scaled h_l(p), R a polynomial of degree 8 fitted to ln(rho) against h along the saturated-liquid line of CoolProp R134a; identical to the liquid density used by rho_ph at x = 0. Range: saturation temperatures -40 to 80 degC (p = 0.512 to 26.33 bar).</html>"));
+  annotation(Inline = false, smoothOrder = 1, Documentation(info = "<html>Form: rho_l(p) = exp(R(eta)), eta = scaled h_l(p), R a polynomial of degree 8 fitted to ln(rho) against h along the saturated-liquid line of CoolProp R134a; identical to the liquid density used by rho_ph at x = 0. Range: saturation temperatures -40 to 80 degC (p = 0.512 to 26.33 bar).</html>"));
 end rho_l;

@@ -18,5 +18,5 @@ algorithm
   hv := 402296.247079 + hv_x*(32614.56750619 + hv_x*(3417.398620006 + hv_x*((-2978.582875629) + hv_x*((-3325.252104414) + hv_x*(397.1419800966 + hv_x*(1307.8292479 + hv_x*((-2618.996479921) + hv_x*((-2284.86428023))))))))) + (32614.56750619 + hv_x*(6834.797240011 + hv_x*((-8935.748626887) + hv_x*((-13301.00841766) + hv_x*(1985.709900483 + hv_x*(7846.975487401 + hv_x*((-18332.97535945) + hv_x*((-18278.91424184)))))))))*(u - hv_x);
   hlv := 0.5*((hv + (-hl)) + sqrt((hv + (-hl))*(hv + (-hl)) + 10000.0));
   x := (h + (-hl))/hlv;
-  annotation(smoothOrder = 1, Documentation(info = "<html>x = (h - h_l(p))/(h_v(p) - h_l(p)) with the fits of h_l and h_v; x &lt; 0 subcooled, x &gt; 1 superheated. Range: saturation temperatures -40 to 80 degC (p = 0.512 to 26.33 bar).</html>"));
+  annotation(Inline = false, smoothOrder = 1, Documentation(info = "<html>x = (h - h_l(p))/(h_v(p) - h_l(p)) with the fits of h_l and h_v; x &lt; 0 subcooled, x &gt; 1 superheated. Range: saturation temperatures -40 to 80 degC (p = 0.512 to 26.33 bar).</html>"));
 end x_ph;
