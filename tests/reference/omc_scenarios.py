@@ -25,11 +25,10 @@ HERE = Path(__file__).resolve().parent
 WLTC_INPUTS = HERE / "thermal_system_wltc_hot_inputs.csv"
 KMH = 1 / 3.6
 
-#: FMUs whose omc build does not finish yet, so that they have no reference trace: why
+#: FMUs whose omc FMU does not run its scenario yet, so that they have no reference trace: why
 PENDING = {
-    name: "omc v1.26.9 spends more than 25 min in IndexReduction.dynamicStateSelection (it finds the "
-          "system structurally singular) without finishing"
-    for name in ("Refrigeration", "Refrigeration_R1234yf", "ThermalSystem")
+    "ThermalSystem": "omc v1.26.9 builds it, but its FMU fails to initialise (\"Solving non-linear "
+                     "system 1276 failed at time=0\"; docs/openmodelica.md)",
 }
 
 

@@ -331,7 +331,7 @@ equation
   u_txv1 = txv1.u;
   u_txv2 = txv2.u;
   annotation (
-    experiment(StopTime=1800, Interval=1, Tolerance=1e-4),
+    experiment(StopTime=1800, Interval=1, Tolerance=1e-6),
     Documentation(info="<html>
 <p>Vapour-compression circuit of the target vehicle (paper: Figure 5, Table 1): electric
 compressor, integrated condenser&ndash;subcooler with receiver, internal heat exchanger, TXV1
