@@ -70,6 +70,46 @@ TOLERANCES: dict[str, dict[str, float]] = {
         "T_air_off_evap": 1e-7,    # 1.6e-9 / 4.9e-8 K
         "T_clnt_out": 1e-7,        # 1.2e-9 / 4.9e-8 K
     },
+    # compressor start and speed steps, chiller branch switched: omc is the less accurate one. Its
+    # CS export adds output derivatives, so omc reduces the index and integrates the side pressures
+    # instead of the side charges: its charge drifts by 5.1e-5 kg of 0.85 kg (pymoca: 1e-14 kg).
+    # Largest errors at the compressor start (21 s) and the switchings (701, 1303, 1503 s).
+    "Refrigeration": {
+        "T_air_off": 4e-3,         # 2.9e-07 / 1.7e-03 K
+        "T_clnt_out": 2e-3,        # 4.0e-07 / 5.1e-04 K
+        "T_cond_air_off": 3e-3,    # 9.5e-08 / 1.2e-03 K
+        "p_suc": 8e1,              # 7.9e-02 / 3.6e+01 Pa
+        "p_dis": 2e2,              # 1.5e-02 / 7.2e+01 Pa
+        "P_shaft": 3e-1,           # 1.5e-04 / 1.0e-01 W
+        "Q_evap": 1e0,             # 9.5e-05 / 4.9e-01 W
+        "Q_chiller": 4e-1,         # 1.5e-04 / 1.9e-01 W
+        "Q_cond": 3e0,             # 8.8e-05 / 1.3e+00 W
+        "SH_evap": 3e-3,           # 5.6e-06 / 1.4e-03 K
+        "SH_chiller": 8e-3,        # 1.0e-04 / 3.6e-03 K
+        "SC": 2e-3,                # 1.2e-06 / 8.5e-04 K
+        "T_evap": 4e-3,            # 2.9e-07 / 1.7e-03 K
+        "T_dis": 5e-2,             # 6.9e-06 / 2.0e-02 K
+        "m_flow_comp": 1e-4,       # 9.1e-09 / 4.6e-05 kg/s
+        "fill_receiver": 7e-4,     # 2.7e-08 / 3.2e-04
+    },
+    "Refrigeration_R1234yf": {
+        "T_air_off": 9e-4,         # 5.2e-07 / 4.0e-04 K
+        "T_clnt_out": 6e-4,        # 4.2e-07 / 2.9e-04 K
+        "T_cond_air_off": 3e-3,    # 6.8e-08 / 1.1e-03 K
+        "p_suc": 3e1,              # 6.3e-03 / 1.5e+01 Pa
+        "p_dis": 2e3,              # 6.5e-03 / 5.1e+02 Pa
+        "P_shaft": 5e-1,           # 2.9e-05 / 2.1e-01 W
+        "Q_evap": 2e-1,            # 1.6e-04 / 5.5e-02 W
+        "Q_chiller": 3e-1,         # 1.5e-04 / 1.1e-01 W
+        "Q_cond": 3e0,             # 6.2e-05 / 1.3e+00 W
+        "SH_evap": 3e-3,           # 8.0e-07 / 1.5e-03 K
+        "SH_chiller": 2e-2,        # 1.6e-06 / 6.3e-03 K
+        "SC": 4e-2,                # 1.3e-07 / 1.8e-02 K
+        "T_evap": 9e-4,            # 5.2e-07 / 4.0e-04 K
+        "T_dis": 3e-2,             # 1.3e-06 / 1.3e-02 K
+        "m_flow_comp": 2e-5,       # 6.3e-09 / 8.5e-06 kg/s
+        "fill_receiver": 2e-3,     # 3.4e-08 / 6.6e-04
+    },
 }
 
 

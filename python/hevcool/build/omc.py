@@ -25,7 +25,7 @@ __all__ = ["OMC_FLAGS", "OMCError", "omc_available", "omc_version", "mos_stateme
 
 #: omc's command-line options of the build: CVODE as the Co-Simulation solver of the FMU
 OMC_FLAGS = "--fmiFlags=s:cvode"
-#: longest build that finished on 2 cores: RefrigerationRating, 455 s (docs/openmodelica.md)
+#: a stuck omc is stopped after this; the longest build on 2 cores takes 40 s (docs/openmodelica.md)
 TIMEOUT_S = 3600.0
 #: lines of omc's output that say why a build failed
 _ERROR_LINE = re.compile(r"\b(Error|Internal error|Failed)\b|\berror:", re.IGNORECASE)
