@@ -3,7 +3,7 @@
 ``tests/reference/omc_<FMU>.csv`` are the standard scenarios of ``omc_scenarios.py`` run with
 the omc-built FMUs (``make_omc_reference.py``; no omc is needed here). Each variable has its own
 tolerance on the largest difference over the scenario, set from measured accuracy (the numbers
-below, with ``omc_scenarios.run``):
+below, printed by ``python tests/reference/omc_accuracy.py NAME``):
 
 * pymoca here: relative tolerance 1e-10, communication step 1 s; its error (first number in the
   comments) is measured against a pymoca run at 1e-10 and 0.1 s;
@@ -72,7 +72,7 @@ TOLERANCES: dict[str, dict[str, float]] = {
     },
     # compressor start and speed steps, chiller branch switched: omc is the less accurate one. Its
     # CS export adds output derivatives, so omc reduces the index and integrates the side pressures
-    # instead of the side charges: its charge drifts by 5.1e-5 kg of 0.85 kg (pymoca: 1e-14 kg).
+    # instead of the side charges: its charge drifts by 4.9e-5 kg of 0.85 kg (pymoca: 1e-14 kg).
     # Largest errors at the compressor start (21 s) and the switchings (701, 1303, 1503 s).
     "Refrigeration": {
         "T_air_off": 4e-3,         # 2.9e-07 / 1.7e-03 K
