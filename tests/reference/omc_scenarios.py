@@ -27,9 +27,10 @@ KMH = 1 / 3.6
 
 #: FMUs whose omc FMU does not run its scenario yet, so that they have no reference trace: why
 PENDING = {
-    "ThermalSystem": "omc v1.26.9 builds it, but its FMU fails to initialise: the index reduction "
-                     "that omc's CS output derivatives force leaves a singular torn system (\"Solving "
-                     "non-linear system 1276 failed at time=0\"; docs/openmodelica.md)",
+    "ThermalSystem": "omc v1.26.9 builds it, but its FMU fails to initialise: the side pressures come "
+                     "back as 0 from omc's first solve after initialisation, which makes the next torn "
+                     "system singular (\"Solving non-linear system 1276 failed at time=0\"; "
+                     "docs/openmodelica.md)",
 }
 
 
