@@ -23,8 +23,6 @@ import pytest
 import make_omc_reference
 import omc_scenarios
 
-PYMOCA_TOLERANCE = 1e-10
-PYMOCA_STEP_S = 1.0
 
 #: FMU -> variable -> largest allowed |pymoca - omc| (SI units). Comments: measured largest
 #: error of pymoca here / of the omc trace, both against pymoca at 1e-10 and 0.1 s.
@@ -125,7 +123,8 @@ def _reference(name):
 @pytest.mark.parametrize("name", sorted(TOLERANCES))
 def test_pymoca_fmu_matches_the_omc_reference(project_fmus, scenarios, name):
     ref = _reference(name)
-    df = omc_scenarios.run(project_fmus[name], scenarios[name], PYMOCA_STEP_S, PYMOCA_TOLERANCE)
+    df = omc_scenarios.run(project_fmus[name], scenarios[name], omc_scenarios.PYMOCA_STEP_S,
+                           omc_scenarios.PYMOCA_TOLERANCE)
     assert np.array_equal(df.index, ref.index)
     errors = {var: float((df[var] - ref[var]).abs().max()) for var in TOLERANCES[name]}
     beyond = {var: f"{err:.3g} > {TOLERANCES[name][var]:.3g}" for var, err in errors.items()

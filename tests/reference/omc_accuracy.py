@@ -29,16 +29,17 @@ import omc_scenarios  # noqa: E402
 from hevcool import build  # noqa: E402
 from hevcool.build.omc import omc_available  # noqa: E402
 
-TOLERANCE = 1e-10
+TOLERANCE = omc_scenarios.PYMOCA_TOLERANCE
+#: communication step of the converged pymoca solution both are measured against (s)
+CONVERGED_STEP_S = 0.1
 
 
-def errors(name: str) -> None:
+def errors(name: str, fmu: Path) -> None:
     scenario = omc_scenarios.scenarios()[name]
-    fmu = build.build_fmu(name)[0]
-    converged = omc_scenarios.run(fmu, scenario, 0.1, TOLERANCE)
-    tested = omc_scenarios.run(fmu, scenario, 1.0, TOLERANCE)
+    converged = omc_scenarios.run(fmu, scenario, CONVERGED_STEP_S, TOLERANCE)
+    tested = omc_scenarios.run(fmu, scenario, omc_scenarios.PYMOCA_STEP_S, TOLERANCE)
     omc = omc_scenarios.load_reference(make_omc_reference.reference_path(name))
-    print(f"{name}: largest error against pymoca at {TOLERANCE:g}, 0.1 s")
+    print(f"{name}: largest error against pymoca at {TOLERANCE:g}, {CONVERGED_STEP_S:g} s")
     print(f"  {'variable':16s} {'pymoca':>9s} {'omc':>9s} {'range':>9s}  time of omc's largest (s)")
     for var in scenario.outputs:
         e_omc = (omc[var] - converged[var]).abs()
@@ -46,16 +47,15 @@ def errors(name: str) -> None:
               f"{np.ptp(converged[var].to_numpy()):9.3g}  {e_omc.idxmax()}")
 
 
-def charge_drift(name: str) -> None:
-    fmu = build.build_fmu(name)[0]
+def charge_drift(name: str, fmu: Path) -> None:
     if "m_charge" not in {v.name for v in read_model_description(str(fmu)).modelVariables}:
         return
     scenario = dataclasses.replace(omc_scenarios.scenarios()[name], outputs=("m_charge",), record_s=10)
-    runs = [("pymoca", fmu, 1.0, TOLERANCE)]
-    if omc_available():
-        runs.append(("omc", build.build_fmu(name, tool="omc")[0], make_omc_reference.STEP_S, 1e-6))
-    for label, fmu, step_s, tolerance in runs:
-        m = omc_scenarios.run(fmu, scenario, step_s, tolerance)["m_charge"].to_numpy()
+    runs = [("pymoca", fmu, omc_scenarios.PYMOCA_STEP_S, {"tolerance": TOLERANCE})]
+    if omc_available():  # run as make_omc_reference.py runs it
+        runs.append(("omc", build.build_fmu(name, tool="omc")[0], make_omc_reference.STEP_S, {}))
+    for label, path, step_s, options in runs:
+        m = omc_scenarios.run(path, scenario, step_s, **options)["m_charge"].to_numpy()
         print(f"  charge ({label}): {m[0]:.6f} kg at the start, largest drift {np.abs(m - m[0]).max():.2e} kg")
 
 
@@ -66,8 +66,9 @@ def main(argv: list[str]) -> int:
         print(f"usage: omc_accuracy.py NAME [NAME ...]; known: {', '.join(known)}", file=sys.stderr)
         return 2
     for name in argv:
-        errors(name)
-        charge_drift(name)
+        fmu = build.build_fmu(name)[0]
+        errors(name, fmu)
+        charge_drift(name, fmu)
     return 0
 
 

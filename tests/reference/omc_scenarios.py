@@ -25,6 +25,11 @@ HERE = Path(__file__).resolve().parent
 WLTC_INPUTS = HERE / "thermal_system_wltc_hot_inputs.csv"
 KMH = 1 / 3.6
 
+#: how the pymoca-built FMUs are compared with the omc traces (test_omc_reference.py), and measured
+#: for that comparison (omc_accuracy.py): relative tolerance and communication step (s)
+PYMOCA_TOLERANCE = 1e-10
+PYMOCA_STEP_S = 1.0
+
 #: FMUs whose omc FMU does not run its scenario yet, so that they have no reference trace: why
 PENDING = {
     "ThermalSystem": "omc v1.26.9 builds it, but its FMU fails to initialise: the side pressures come "
