@@ -12,7 +12,7 @@ $(VENV)/.installed: pyproject.toml tools/setup.sh
 	bash tools/setup.sh
 
 build-fmus: setup
-	$(PY) -m hevcool.build --tool $(TOOL)
+	$(PY) -m hevcool.fmu_builder --tool $(TOOL)
 
 run: build-fmus
 	$(VENV)/bin/hevcool compare --cycle WLTC --out $(OUT)/compare

@@ -3,13 +3,13 @@
 import cabin_equations
 import pytest
 
-from hevcool import build
+from hevcool import fmu_builder
 
 
 @pytest.fixture(scope="session")
 def project_fmus():
     """Path of every FMU of the project, by name; builds what is out of date."""
-    return {name: build.build_fmu(name)[0] for name in build.FMUS}
+    return {name: fmu_builder.build_fmu(name)[0] for name in fmu_builder.FMUS}
 
 
 @pytest.fixture(scope="module")

@@ -25,7 +25,7 @@ from fmpy import read_model_description
 from scipy.optimize import curve_fit, fsolve
 
 import hevcool
-from hevcool import build
+from hevcool import fmu_builder
 from hevcool.fmu import FMUModel, simulate
 
 DATA = Path(hevcool.__file__).parent / "data" / "battery.toml"
@@ -35,7 +35,7 @@ KMH = 1 / 3.6
 
 @pytest.fixture(scope="module")
 def fmu():
-    return build.build_fmu("Battery")[0]
+    return fmu_builder.build_fmu("Battery")[0]
 
 
 @pytest.fixture(scope="module")

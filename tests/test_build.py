@@ -12,7 +12,7 @@ from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 from scipy.linalg import expm
 
-from hevcool import build
+from hevcool import fmu_builder
 from hevcool.fmu import BrokenFMUError, FMUError, FMUInstances, FMUModel, UnknownVariableError, simulate
 
 LIBRARY = __import__("pathlib").Path(__file__).parent / "modelica" / "BuildTests"
@@ -21,16 +21,16 @@ LIBRARY = __import__("pathlib").Path(__file__).parent / "modelica" / "BuildTests
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory, monkeypatch_module):
     out = tmp_path_factory.mktemp("fmus")
-    monkeypatch_module.setitem(build.FMUS, "RCNetwork", "BuildTests.RCNetwork")
-    monkeypatch_module.setitem(build.FMUS, "NonlinearLoop", "BuildTests.NonlinearLoop")
-    monkeypatch_module.setitem(build.FMUS, "NoRealRoot", "BuildTests.NoRealRoot")
-    monkeypatch_module.setitem(build.FMUS, "BoundedLoop", "BuildTests.BoundedLoop")
-    monkeypatch_module.setitem(build.FMUS, "SameNameModifiers", "BuildTests.SameNameModifiers")
-    monkeypatch_module.setitem(build.FMUS, "FunctionCall", "BuildTests.FunctionCall")
-    monkeypatch_module.setitem(build.FMUS, "UsesTime", "BuildTests.UsesTime")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "RCNetwork", "BuildTests.RCNetwork")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "NonlinearLoop", "BuildTests.NonlinearLoop")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "NoRealRoot", "BuildTests.NoRealRoot")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "BoundedLoop", "BuildTests.BoundedLoop")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "SameNameModifiers", "BuildTests.SameNameModifiers")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "FunctionCall", "BuildTests.FunctionCall")
+    monkeypatch_module.setitem(fmu_builder.FMUS, "UsesTime", "BuildTests.UsesTime")
     paths = {}
     for name in ("RCNetwork", "NonlinearLoop", "NoRealRoot", "BoundedLoop", "SameNameModifiers", "FunctionCall", "UsesTime"):
-        paths[name], rebuilt = build.build_fmu(name, out_dir=out, library=LIBRARY)
+        paths[name], rebuilt = fmu_builder.build_fmu(name, out_dir=out, library=LIBRARY)
         assert rebuilt
     return paths
 
@@ -63,7 +63,7 @@ def test_model_description_carries_units_causality_and_starts(fmus):
 
 
 def test_incremental_build(fmus, tmp_path):
-    path, rebuilt = build.build_fmu("RCNetwork", out_dir=fmus["RCNetwork"].parent, library=LIBRARY)
+    path, rebuilt = fmu_builder.build_fmu("RCNetwork", out_dir=fmus["RCNetwork"].parent, library=LIBRARY)
     assert not rebuilt and path == fmus["RCNetwork"]
 
 
@@ -234,10 +234,10 @@ def test_a_truncated_corrupted_or_edited_fmu_is_rebuilt(fmus):
 
     for damage in (lambda p: p.write_bytes(p.read_bytes()[: p.stat().st_size // 2]), _corrupt, edit):
         damage(path)
-        _, rebuilt = build.build_fmu("RCNetwork", out_dir=path.parent, library=LIBRARY)
+        _, rebuilt = fmu_builder.build_fmu("RCNetwork", out_dir=path.parent, library=LIBRARY)
         assert rebuilt
         FMUModel(path).close()
-    assert not build.build_fmu("RCNetwork", out_dir=path.parent, library=LIBRARY)[1]
+    assert not fmu_builder.build_fmu("RCNetwork", out_dir=path.parent, library=LIBRARY)[1]
 
 
 def test_a_broken_fmu_is_an_error_naming_the_file(fmus, tmp_path):
@@ -270,13 +270,13 @@ def test_a_variable_missing_from_the_fmu_names_the_file(fmus, tmp_path):
 
 def test_omc_missing_is_a_one_line_error(monkeypatch, tmp_path):
     """TOOL=omc without OpenModelica: a BuildError that says so (the CLI prints it on one line)."""
-    from hevcool.build import omc
+    from hevcool.fmu_builder import omc
 
     monkeypatch.setenv("PATH", str(tmp_path))
     omc.omc_version.cache_clear()
     try:
-        with pytest.raises(build.BuildError, match=r"^omc \(OpenModelica\) is not on PATH; install OpenModelica"):
-            build.build_fmu("Cabin", out_dir=tmp_path, tool="omc")
+        with pytest.raises(fmu_builder.BuildError, match=r"^omc \(OpenModelica\) is not on PATH; install OpenModelica"):
+            fmu_builder.build_fmu("Cabin", out_dir=tmp_path, tool="omc")
     finally:
         omc.omc_version.cache_clear()
     assert not (tmp_path / "Cabin.fmu").exists()
@@ -284,7 +284,7 @@ def test_omc_missing_is_a_one_line_error(monkeypatch, tmp_path):
 
 def test_omc_that_dies_is_reported_as_such(monkeypatch, tmp_path):
     """An omc that stops without output (killed, crashed): the error says how it ended."""
-    from hevcool.build import omc
+    from hevcool.fmu_builder import omc
 
     fake = tmp_path / "bin" / "omc"
     fake.parent.mkdir()
@@ -293,9 +293,9 @@ def test_omc_that_dies_is_reported_as_such(monkeypatch, tmp_path):
     monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
     omc.omc_version.cache_clear()
     try:
-        with pytest.raises(build.BuildError, match=r"^omc failed to build HEVCooling\.Cabin\.CabinFMU: "
+        with pytest.raises(fmu_builder.BuildError, match=r"^omc failed to build HEVCooling\.Cabin\.CabinFMU: "
                                                    r"omc exited with status 3 \(log: .*Cabin\.omc\.log\)$"):
-            build.build_fmu("Cabin", out_dir=tmp_path, tool="omc")
+            fmu_builder.build_fmu("Cabin", out_dir=tmp_path, tool="omc")
     finally:
         omc.omc_version.cache_clear()
 
@@ -305,7 +305,7 @@ def test_build_script_links_sundials_core_where_it_exists(tmp_path, sundials):
     """SUNDIALS 7 moved SUNLinSolFree, SUNMatDestroy, N_VDestroy, ... into libsundials_core.a, which
     the shipped build.sh did not link (issue 19: undefined symbols against SUNDIALS 7.5). A fake
     gcc records the link command; it has libsundials_core.a only for SUNDIALS 7."""
-    from hevcool.build.compile import build_script
+    from hevcool.fmu_builder.compile import build_script
 
     libs = tmp_path / "lib"
     libs.mkdir()

@@ -226,7 +226,7 @@ def test_vehicle_calibration_and_the_uncertainty_of_the_penalty(tmp_path):
     sensor noise, the held-out drive is predicted to its noise, and the hot-WLTC penalty of the
     true parameters lies within 2.5 sigma of the calibrated penalty. (The thermal parameters
     themselves are not all inside their linearised intervals: docs/calibration.md, Limits.)"""
-    from hevcool import build
+    from hevcool import fmu_builder
     from hevcool.calibration.measured.penalty import penalty
     from hevcool.calibration.measured.simulate import Base
     from hevcool.cli import main
@@ -239,6 +239,6 @@ def test_vehicle_calibration_and_the_uncertainty_of_the_penalty(tmp_path):
     val = result["stages"]["powertrain"]["validation_files"]["drive_nedc.csv"]
     assert val["fuel_g"]["rmse"] < 3.0 and val["soc"]["rmse"] < 0.0075     # noise 2 g, 0.005
     p = result["penalty"]
-    fmus = {n: str(build.build_fmu(n)[0]) for n in ("Cabin", "ThermalSystem")}
+    fmus = {n: str(fmu_builder.build_fmu(n)[0]) for n in ("Cabin", "ThermalSystem")}
     true_penalty = penalty((Base(fmus=tuple(sorted(fmus.items()))), TRUTH))[2]
     assert abs(p["penalty_l_per_100km"] - true_penalty) < 2.5 * p["penalty_stderr_l_per_100km"]

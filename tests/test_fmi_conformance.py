@@ -19,12 +19,12 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2Discard, fmi2Error, fmi2LastSuccessfulTime, fmi2Terminated
 
-from hevcool import build
-from hevcool.build.compile import GLIBC_BASELINE, build_command, compile_binary, glibc_versions
+from hevcool import fmu_builder
+from hevcool.fmu_builder.compile import GLIBC_BASELINE, build_command, compile_binary, glibc_versions
 from hevcool.fmu import FMUError, FMUModel
 
 SCHEMA = Path(__file__).parent / "fmi-schema" / "fmi2ModelDescription.xsd"
-NAMES = sorted(build.FMUS)
+NAMES = sorted(fmu_builder.FMUS)
 
 
 def _description(path) -> ET.Element:
@@ -143,10 +143,10 @@ def test_dependencies_of_known_structures(tmp_path, monkeypatch):
     """RCNetwork: T1 = c1.T (a state), Q_amb = G (T_amb - c1.T); NonlinearLoop: z^3 + z = u + x."""
     library = Path(__file__).parent / "modelica" / "BuildTests"
     for name in ("RCNetwork", "NonlinearLoop"):
-        monkeypatch.setitem(build.FMUS, name, f"BuildTests.{name}")
-    rc = _dependencies(_description(build.build_fmu("RCNetwork", out_dir=tmp_path, library=library)[0]))
+        monkeypatch.setitem(fmu_builder.FMUS, name, f"BuildTests.{name}")
+    rc = _dependencies(_description(fmu_builder.build_fmu("RCNetwork", out_dir=tmp_path, library=library)[0]))
     assert rc == {"T1": {"c1.T"}, "Q_amb": {"T_amb", "c1.T"}}
-    loop = _dependencies(_description(build.build_fmu("NonlinearLoop", out_dir=tmp_path, library=library)[0]))
+    loop = _dependencies(_description(fmu_builder.build_fmu("NonlinearLoop", out_dir=tmp_path, library=library)[0]))
     assert loop == {"z": {"u", "x"}}
 
 
@@ -279,8 +279,8 @@ def test_fmpy_stops_cleanly_at_the_last_successful_time(project_fmus):
 
 def test_convergence_failure_names_the_integrators_time(tmp_path, monkeypatch):
     library = Path(__file__).parent / "modelica" / "BuildTests"
-    monkeypatch.setitem(build.FMUS, "LoopFailsInStep", "BuildTests.LoopFailsInStep")
-    path, _ = build.build_fmu("LoopFailsInStep", out_dir=tmp_path, library=library)
+    monkeypatch.setitem(fmu_builder.FMUS, "LoopFailsInStep", "BuildTests.LoopFailsInStep")
+    path, _ = fmu_builder.build_fmu("LoopFailsInStep", out_dir=tmp_path, library=library)
     with FMUModel(path) as model:
         model.initialize()
         with pytest.raises(FMUError) as failure:

@@ -4,15 +4,15 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from hevcool import build
+from hevcool import fmu_builder
 
 
-@pytest.mark.parametrize("name", sorted(build.FMUS))
+@pytest.mark.parametrize("name", sorted(fmu_builder.FMUS))
 def test_fmu_validates(project_fmus, name):
     assert validate_fmu(str(project_fmus[name])) == []
 
 
-@pytest.mark.parametrize("name", sorted(build.FMUS))
+@pytest.mark.parametrize("name", sorted(fmu_builder.FMUS))
 def test_fmu_is_self_contained_co_simulation(project_fmus, name):
     md = read_model_description(str(project_fmus[name]))
     assert md.coSimulation is not None  # Model Exchange where safe: test_fmi_conformance

@@ -5,10 +5,10 @@ import zipfile
 
 import pytest
 
-from hevcool import build
+from hevcool import fmu_builder
 
 
-@pytest.mark.parametrize("name", sorted(build.FMUS))
+@pytest.mark.parametrize("name", sorted(fmu_builder.FMUS))
 def test_binary_needs_only_libc_and_libm(project_fmus, name, tmp_path):
     with zipfile.ZipFile(project_fmus[name]) as z:
         z.extract(f"binaries/linux64/{name}.so", tmp_path)

@@ -29,7 +29,7 @@ CoolProp = pytest.importorskip("CoolProp.CoolProp")
 pymoca_parser = pytest.importorskip("pymoca.parser")
 
 from hevcool.media import generate as gen  # noqa: E402
-from hevcool.build import pymoca_patches  # noqa: E402
+from hevcool.fmu_builder import pymoca_patches  # noqa: E402
 
 MEDIA = Path(__file__).resolve().parents[1] / "modelica" / "HEVCooling" / "Media"
 T0 = 273.15

@@ -13,8 +13,8 @@ from fmpy.validation import validate_fmu
 
 import make_omc_reference
 import omc_scenarios
-from hevcool import build
-from hevcool.build.omc import OMCError, build_with_omc, omc_available
+from hevcool import fmu_builder
+from hevcool.fmu_builder.omc import OMCError, build_with_omc, omc_available
 
 pytestmark = [
     pytest.mark.omc,
@@ -33,7 +33,7 @@ def omc_fmus():
             pytest.fail(failed[name])
         if name not in built:
             try:
-                built[name] = build.build_fmu(name, tool="omc")[0]
+                built[name] = fmu_builder.build_fmu(name, tool="omc")[0]
             except OMCError as exc:
                 failed[name] = f"{name}: {exc}"
                 pytest.fail(failed[name])
@@ -45,10 +45,10 @@ def omc_fmus():
 #: every FMU with a reference trace; those whose omc FMU cannot run its scenario yet are skipped
 #: with the reason
 WITH_TRACE = [pytest.param(n, marks=pytest.mark.skip(reason=omc_scenarios.PENDING[n]))
-              if n in omc_scenarios.PENDING else n for n in sorted(build.FMUS)]
+              if n in omc_scenarios.PENDING else n for n in sorted(fmu_builder.FMUS)]
 
 
-@pytest.mark.parametrize("name", sorted(build.FMUS))
+@pytest.mark.parametrize("name", sorted(fmu_builder.FMUS))
 def test_omc_fmu_validates(omc_fmus, name):
     assert validate_fmu(str(omc_fmus(name))) == []
 
@@ -86,8 +86,8 @@ def test_ompython_driver(tmp_path):
     """As root omc refuses to serve OMPython: a clear error at once; as a user it builds."""
     if os.geteuid() == 0:
         with pytest.raises(OMCError, match="root; use the script driver"):
-            build.build_fmu("Battery", out_dir=tmp_path, tool="omc", omc_driver="ompython")
+            fmu_builder.build_fmu("Battery", out_dir=tmp_path, tool="omc", omc_driver="ompython")
     else:
-        path, rebuilt = build.build_fmu("Battery", out_dir=tmp_path, tool="omc", omc_driver="ompython")
+        path, rebuilt = fmu_builder.build_fmu("Battery", out_dir=tmp_path, tool="omc", omc_driver="ompython")
         assert rebuilt and validate_fmu(str(path)) == []
         assert np.isfinite(omc_scenarios.run(path, omc_scenarios.scenarios()["Battery"], 1.0).to_numpy()).all()

@@ -223,8 +223,8 @@ def test_r1234yf_variant(project_fmus, fmu, toml):
 def test_example_flattens_and_tears_only_the_pressures():
     """Examples.CompressorSteps (RefrigerationFMU as a component) is accepted by the builder."""
     from hevcool import paths
-    from hevcool.build.causalize import causalize
-    from hevcool.build.flatten import flatten_model
+    from hevcool.fmu_builder.causalize import causalize
+    from hevcool.fmu_builder.flatten import flatten_model
 
     flat = flatten_model(Path(paths.modelica_library()), "HEVCooling.Refrigeration.Examples.CompressorSteps")
     causal = causalize(flat)

@@ -8,9 +8,9 @@ they start to pass and the work-arounds can go. Fixed ones stay as regression te
 
 import pytest
 
-from hevcool import build
-from hevcool.build.causalize import causalize
-from hevcool.build.flatten import flatten_model
+from hevcool import fmu_builder
+from hevcool.fmu_builder.causalize import causalize
+from hevcool.fmu_builder.flatten import flatten_model
 from hevcool.fmu import simulate
 
 CHAIN = '''within;
@@ -103,7 +103,7 @@ def test_tear_start_from_the_alias_that_declares_it(tmp_path, monkeypatch):
     flat = flatten_model(lib, "AliasStart.Top")
     causal = causalize(flat)
     tear = flat.algebraics[causal.tears[0]]
-    monkeypatch.setitem(build.FMUS, "AliasTop", "AliasStart.Top")
-    fmu, _ = build.build_fmu("AliasTop", out_dir=tmp_path / "out", library=lib, force=True)
+    monkeypatch.setitem(fmu_builder.FMUS, "AliasTop", "AliasStart.Top")
+    fmu, _ = fmu_builder.build_fmu("AliasTop", out_dir=tmp_path / "out", library=lib, force=True)
     p = simulate(fmu, 1.0, outputs=["p"])["p"].iloc[-1]
     assert tear.start == 1.0e5 and p > 0

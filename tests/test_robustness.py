@@ -14,7 +14,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from hevcool import build, cosim
+from hevcool import cosim, fmu_builder
 from hevcool.cosim import Climate, CoSimulation, RunOptions
 from hevcool.cycles import DriveCycle, load_cycle
 from hevcool.fmu import FMUError, FMUInstances
@@ -149,7 +149,7 @@ def test_fmu_without_binary_names_the_file(fmus, tmp_path):
 def current_stamp(folder, name):
     """Stamp FMU ``name`` in ``folder`` as built from the current sources into this very file (the
     hashes of the sources and of the file), so ``build_fmu`` keeps it."""
-    guid = build.source_guid(build.FMUS[name], build.paths.modelica_library())
+    guid = fmu_builder.source_guid(fmu_builder.FMUS[name], fmu_builder.paths.modelica_library())
     file_hash = hashlib.sha256((folder / f"{name}.fmu").read_bytes()).hexdigest()
     (folder / f"{name}.fmu.sha256").write_text(f"{guid}\n{file_hash}\n")
 

@@ -19,7 +19,7 @@ from pathlib import Path
 import fmpy
 import pytest
 
-from hevcool.build import build_fmu
+from hevcool.fmu_builder import build_fmu
 from hevcool.cases import CaseError, case_arguments, vehicle_case_keys
 from hevcool.cosim import Climate, CoSimulation, RunOptions
 from hevcool.cycles import load_cycle

@@ -38,7 +38,7 @@ TARGETS_S = {
 
 
 def _cabin_pull_down():
-    from .build import build_fmu
+    from .fmu_builder import build_fmu
     from .chamber import load_cabin_data, pull_down
 
     fmu = build_fmu("Cabin")[0]
@@ -59,7 +59,7 @@ def _powertrain(cycle):
 
 def _refrigeration_switching():
     """1800 x 1 s of the refrigeration FMU at 43 °C with compressor-speed steps and TXV2 switching."""
-    from .build import build_fmu
+    from .fmu_builder import build_fmu
     from .fmu import simulate
 
     fmu = build_fmu("Refrigeration")[0]
@@ -77,7 +77,7 @@ def _refrigeration_switching():
 def _full_model(cycle, hot, balanced=False):
     """One pass of the co-simulation, as the paper's Table 5 times it, or the charge-balanced run
     that ``hevcool run`` makes (about two passes)."""
-    from .build import build_fmu
+    from .fmu_builder import build_fmu
     from .cosim import FMU_NAMES, Climate, CoSimulation, RunOptions
 
     fmus = {name: build_fmu(name)[0] for name in FMU_NAMES}
@@ -90,7 +90,7 @@ def _sweep(workers):
     processes."""
     import tempfile
 
-    from .build import build_fmu
+    from .fmu_builder import build_fmu
     from .cosim import FMU_NAMES
     from .sweep import define_grid, run_sweep
 

@@ -643,7 +643,7 @@ def _main(argv: list) -> int:
         print(f"hevcool: {exc.where or 'interrupted by ' + exc.name}", file=sys.stderr)
         return exc.exit_code
     except Exception as exc:
-        from .build import BuildError
+        from .fmu_builder import BuildError
         from .cycles import CycleError
         from .fmu import FMUError
 

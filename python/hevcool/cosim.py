@@ -308,7 +308,7 @@ def as_vehicle(vehicle: Vehicle | VehicleParams | None) -> Vehicle:
 def vehicle_fmus(vehicle: Vehicle) -> dict[str, Path]:
     """The FMUs of ``vehicle`` by role (built if needed): the cabin, and the thermal system of its
     refrigerant."""
-    from .build import build_fmu
+    from .fmu_builder import build_fmu
 
     return {"Cabin": build_fmu("Cabin")[0], "ThermalSystem": build_fmu(vehicle.thermal_fmu)[0]}
 

@@ -3,7 +3,7 @@
 ``python tests/reference/make_omc_reference.py [NAME ...]`` (from the repository root, with the
 venv and OpenModelica's ``omc`` on PATH; default: every FMU).
 
-The FMUs are built by ``omc`` from the project's Modelica sources (``hevcool.build``, tool
+The FMUs are built by ``omc`` from the project's Modelica sources (``hevcool.fmu_builder``, tool
 ``omc``, into ``fmus/omc/``) and run at a 0.1 s communication step: OpenModelica's Co-Simulation
 runtime integrates with its own CVODE settings (it ignores the tolerance given to
 ``fmi2SetupExperiment``) and does not restart CVODE when an input changes (OpenModelica issues
@@ -25,8 +25,8 @@ sys.path.insert(0, str(HERE))
 
 import omc_scenarios  # noqa: E402
 
-from hevcool import build  # noqa: E402
-from hevcool.build.omc import OMC_FLAGS, omc_version  # noqa: E402
+from hevcool import fmu_builder  # noqa: E402
+from hevcool.fmu_builder.omc import OMC_FLAGS, omc_version  # noqa: E402
 
 STEP_S = 0.1
 
@@ -42,13 +42,13 @@ def _commit() -> str:
 
 def write(name: str, scenario: omc_scenarios.Scenario, out_dir: Path) -> Path:
     t0 = time.perf_counter()
-    fmu, _ = build.build_fmu(name, out_dir=out_dir, tool="omc")
+    fmu, _ = fmu_builder.build_fmu(name, out_dir=out_dir, tool="omc")
     t_build = time.perf_counter() - t0
     t0 = time.perf_counter()
     df = omc_scenarios.run(fmu, scenario, STEP_S)
     t_run = time.perf_counter() - t0
     head = [
-        f"# reference trace from the second compiler: {name} ({build.FMUS[name]}) built by OpenModelica",
+        f"# reference trace from the second compiler: {name} ({fmu_builder.FMUS[name]}) built by OpenModelica",
         f"# scenario: {scenario.description}; {scenario.duration_s} s",
         f"# omc: {omc_version()}; flags {OMC_FLAGS}; buildModelFMU(version=\"2.0\", fmuType=\"cs\")",
         f"# run: omc_scenarios.run, communication step {STEP_S} s, inputs held over each second, "
@@ -71,7 +71,7 @@ def main(argv: list[str]) -> int:
         print(f"error: unknown FMU {', '.join(unknown)}; known: {', '.join(scenarios)}", file=sys.stderr)
         return 2
     for name in names:
-        write(name, scenarios[name], build.default_out_dir("omc"))
+        write(name, scenarios[name], fmu_builder.default_out_dir("omc"))
     return 0
 
 

@@ -26,8 +26,8 @@ sys.path.insert(0, str(HERE))
 import make_omc_reference  # noqa: E402
 import omc_scenarios  # noqa: E402
 
-from hevcool import build  # noqa: E402
-from hevcool.build.omc import omc_available  # noqa: E402
+from hevcool import fmu_builder  # noqa: E402
+from hevcool.fmu_builder.omc import omc_available  # noqa: E402
 
 TOLERANCE = omc_scenarios.PYMOCA_TOLERANCE
 #: communication step of the converged pymoca solution both are measured against (s)
@@ -53,7 +53,7 @@ def charge_drift(name: str, fmu: Path) -> None:
     scenario = dataclasses.replace(omc_scenarios.scenarios()[name], outputs=("m_charge",), record_s=10)
     runs = [("pymoca", fmu, omc_scenarios.PYMOCA_STEP_S, {"tolerance": TOLERANCE})]
     if omc_available():  # run as make_omc_reference.py runs it
-        runs.append(("omc", build.build_fmu(name, tool="omc")[0], make_omc_reference.STEP_S, {}))
+        runs.append(("omc", fmu_builder.build_fmu(name, tool="omc")[0], make_omc_reference.STEP_S, {}))
     for label, path, step_s, options in runs:
         m = omc_scenarios.run(path, scenario, step_s, **options)["m_charge"].to_numpy()
         print(f"  charge ({label}): {m[0]:.6f} kg at the start, largest drift {np.abs(m - m[0]).max():.2e} kg")
@@ -66,7 +66,7 @@ def main(argv: list[str]) -> int:
         print(f"usage: omc_accuracy.py NAME [NAME ...]; known: {', '.join(known)}", file=sys.stderr)
         return 2
     for name in argv:
-        fmu = build.build_fmu(name)[0]
+        fmu = fmu_builder.build_fmu(name)[0]
         errors(name, fmu)
         charge_drift(name, fmu)
     return 0

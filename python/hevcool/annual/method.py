@@ -198,7 +198,7 @@ def balanced_soc(cycle: str, ambient_C: float, vehicle_file: str | None = None) 
 def _files(cycle: str, vehicle_file: str | None = None) -> dict[str, Path]:
     """The FMUs of the vehicle by role (built if out of date), the cycle file and the vehicle
     file, for the workers."""
-    from ..build import build_fmu
+    from ..fmu_builder import build_fmu
     from ..cycles import CycleError, load_cycle
     from ..vehicle import load_vehicle_file
 

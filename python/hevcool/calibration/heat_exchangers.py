@@ -1078,9 +1078,9 @@ def benchmark(fmu, repeat=3) -> float:
 
 
 def _fmu(name):
-    from hevcool import build
+    from hevcool import fmu_builder
 
-    return build.build_fmu(name)[0]
+    return fmu_builder.build_fmu(name)[0]
 
 
 def main(argv=None) -> int:

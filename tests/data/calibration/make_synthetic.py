@@ -88,9 +88,9 @@ def main() -> int:
 
 
 def make(out: Path, files, truth: dict) -> None:
-    from hevcool import build
+    from hevcool import fmu_builder
 
-    fmus = {n: str(build.build_fmu(n)[0]) for n in ("Cabin", "ThermalSystem")}
+    fmus = {n: str(fmu_builder.build_fmu(n)[0]) for n in ("Cabin", "ThermalSystem")}
     base = Base(fmus=tuple(sorted(fmus.items())))
     rng = np.random.default_rng(SEED)  # the same seed for each set
     lines = ["# synthetic measurements: made by make_synthetic.py (see README.md); do not edit", ""]

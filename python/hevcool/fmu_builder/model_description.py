@@ -1,7 +1,7 @@
 """The FMU's ``modelDescription.xml`` (FMI 2.0), from the causal model and the value-reference layout.
 
 Besides variables, units and the model structure it states what an importer needs to use the FMU
-without reading its sources: base units (:mod:`hevcool.build.units`), the default experiment of
+without reading its sources: base units (:mod:`hevcool.fmu_builder.units`), the default experiment of
 the model's ``experiment`` annotation, the source files, and for every output and state derivative
 the inputs and states it depends on, read from the symbolic structure (see :func:`dependencies`).
 """

@@ -1,4 +1,4 @@
-"""``python -m hevcool.build [NAME ...] [--tool pymoca|omc] [--omc-driver script|ompython] [--out DIR] [--force]``"""
+"""``python -m hevcool.fmu_builder [NAME ...] [--tool pymoca|omc] [--omc-driver script|ompython] [--out DIR] [--force]``"""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from . import FMUS, build_fmu
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m hevcool.build", description=__doc__)
+    parser = argparse.ArgumentParser(prog="python -m hevcool.fmu_builder", description=__doc__)
     parser.add_argument("names", nargs="*", help=f"FMUs to build (default: all of {', '.join(FMUS)})")
     parser.add_argument("--tool", choices=("pymoca", "omc"), default="pymoca")
     parser.add_argument("--omc-driver", choices=("script", "ompython"), default="script",

@@ -47,7 +47,7 @@ enum { VR_REAL, VR_BOOLEAN, VR_INTEGER };
 #define DIM(n) ((n) > 0 ? (n) : 1)
 
 #ifdef HEVCOOL_PIN_GLIBC_SYMBOLS
-/* The link redirects these libm functions here (--wrap, see hevcool.build.compile) so that the
+/* The link redirects these libm functions here (--wrap, see hevcool.fmu_builder.compile) so that the
  * binary needs no glibc symbol newer than 2.17: each wrapper calls the oldest version of the same
  * function, which computes the same result (glibc 2.29 only dropped the SVID error handling). */
 #if defined(__x86_64__)

@@ -1,7 +1,7 @@
 """Modelica front end: library sources -> flat model with CasADi SX equations.
 
 pymoca 0.12 parses and flattens the library. Its gaps are handled here and in
-:mod:`hevcool.build.pymoca_patches`, not in the ``.mo`` files:
+:mod:`hevcool.fmu_builder.pymoca_patches`, not in the ``.mo`` files:
 
 * ``noEvent(e)`` and ``smooth(n, e)`` are not built in; they are removed textually (every ``if``
   already acts like ``noEvent`` in the generated code, which has no events).

@@ -2,7 +2,7 @@
 
 Default path: pymoca (flattening) -> CasADi (symbolic DAE, tearing, C code) -> the project's FMI
 runtime (``fmu_runtime.c``) -> gcc, statically linked with CVODE. With ``tool="omc"`` the same
-sources go through OpenModelica (see :mod:`hevcool.build.omc`).
+sources go through OpenModelica (see :mod:`hevcool.fmu_builder.omc`).
 
 Builds are incremental: a hash of the model's Modelica sources, the builder and the tool is kept
 beside each FMU (``NAME.fmu.sha256``; for the pymoca path it is also the FMU's GUID) with the hash
@@ -33,7 +33,7 @@ FMUS = {
 
 #: FMUs that declare Model Exchange although their torn system is nonlinear, because the test-suite
 #: runs them in fmpy's Model Exchange mode through input steps (tests/test_fmi_conformance.py); the
-#: others follow :func:`hevcool.build.model_description.declares_model_exchange`.
+#: others follow :func:`hevcool.fmu_builder.model_description.declares_model_exchange`.
 MODEL_EXCHANGE_TESTED = frozenset({"Cabin"})
 
 
@@ -90,7 +90,7 @@ def _up_to_date(fmu: Path, guid: str) -> bool:
 def build_fmu(name: str, out_dir: Path | None = None, library: Path | None = None,
               tool: str = "pymoca", force: bool = False, omc_driver: str = "script") -> tuple[Path, bool]:
     """Build FMU ``name`` (a key of :data:`FMUS`); returns (path, rebuilt). ``omc_driver``:
-    how omc is run with ``tool="omc"`` (see :func:`hevcool.build.omc.build_with_omc`)."""
+    how omc is run with ``tool="omc"`` (see :func:`hevcool.fmu_builder.omc.build_with_omc`)."""
     if name not in FMUS:
         raise KeyError(f"unknown FMU {name!r}; known: {', '.join(FMUS)}")
     library = Path(library or paths.modelica_library())

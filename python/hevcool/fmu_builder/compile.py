@@ -115,6 +115,6 @@ def compile_binary(sources: Path, identifier: str) -> Path:
             listed = ", ".join(f"{s}@GLIBC_{v[0]}.{v[1]}" for s, v in sorted(newer.items()))
             raise RuntimeError(
                 f"{identifier}.so needs glibc symbols newer than {GLIBC_BASELINE[0]}.{GLIBC_BASELINE[1]}: "
-                f"{listed} (add them to hevcool.build.compile.WRAPPED_FUNCTIONS)"
+                f"{listed} (add them to hevcool.fmu_builder.compile.WRAPPED_FUNCTIONS)"
             )
     return binary
