@@ -241,6 +241,28 @@ def test_engine_starts_when_crossing_24_kmh(params):
     assert target[first] > threshold >= target[first - 1]
 
 
+@pytest.mark.parametrize("dt", [0.1, 0.25, 1.0])
+def test_engine_holds_its_state_for_the_minimum_dwell(params, dt):
+    """A load the battery cannot carry in EV drive starts the engine at 10 km/h; when the load
+    goes, the engine runs on for the minimum dwell (1 s from the start of the step in which it
+    started) and then stops, whatever the step: the EMS does not switch faster at a finer step."""
+    dwell = params.ems.engine_min_dwell_s
+    assert dwell == 1.0
+    pt = Powertrain(params, initial_soc=0.6)
+    v = 10.0 / 3.6
+    for _ in range(int(round(20.0 / dt))):            # up to 10 km/h, then cruise in EV
+        pt.step(min(v, pt.speed_mps + 0.5 * dt), dt, 303.15)
+    assert pt.step(v, dt, 303.15).mode == "ev"
+    start = pt.time_s
+    heavy = pt.step(v, dt, 303.15, hv_aux_electric_W=60e3)  # more than the battery delivers
+    assert heavy.clutch_closed
+    on = []
+    while pt.time_s < start + 3.0 - 1e-9:
+        on.append((pt.time_s, pt.step(v, dt, 303.15).clutch_closed))
+    assert [closed for _, closed in on] == [t < start + dwell - 1e-9 for t, _ in on]
+    assert sum(closed for _, closed in on) == round(dwell / dt) - 1
+
+
 # --------------------------------------------------------------------------------------------
 # calibration and NEDC
 # --------------------------------------------------------------------------------------------

@@ -3,8 +3,9 @@
     .venv/bin/python tools/step_convergence.py [--tolerance 1e-5]
 
 Runs scenario paper-hot on the WLTC, one pass from a fixed initial SoC (so that the charge
-balance's tolerance does not blur the comparison), at steps of 1, 0.5, 0.25 and 0.125 s, and
-prints the fuel and the compressor energy of each against the finest step.
+balance's tolerance does not blur the comparison), with the A/C and with the A/C off (same climate
+and soak), at steps of 1, 0.5, 0.25, 0.125 and 0.0625 s, and prints the fuel of both, the cooling
+fuel (their difference) and the compressor energy, each against the finest step.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from hevcool.cosim import Climate, CoSimulation, RunOptions
 from hevcool.numerics import RUN_TOLERANCE
 from hevcool.scenarios import get_scenario
 
-STEPS_S = (1.0, 0.5, 0.25, 0.125)
+STEPS_S = (1.0, 0.5, 0.25, 0.125, 0.0625)
 
 
 def main() -> None:
@@ -26,15 +27,21 @@ def main() -> None:
     scenario = get_scenario("paper-hot")
     rows = []
     for dt in STEPS_S:
-        options = RunOptions(**scenario.options_kwargs(), dt_s=dt, tolerance=args.tolerance,
-                             charge_balance=False, initial_soc=args.initial_soc)
-        s = CoSimulation("WLTC", Climate(**scenario.climate_kwargs()), options).run().summary
-        rows.append((dt, s["fuel_l_per_100km_soc_corrected"], s["compressor_electric_kWh"]))
-    fine_fuel, fine_comp = rows[-1][1:]
-    print(f"{'step s':>7} {'l/100 km':>9} {'vs finest':>10} {'compressor kWh':>15} {'vs finest':>10}")
-    for dt, fuel, comp in rows:
-        print(f"{dt:7.3f} {fuel:9.4f} {100 * (fuel / fine_fuel - 1):+9.2f}% {comp:15.4f} {100 * (comp / fine_comp - 1):+9.2f}%")
-
+        fuel = {}
+        for ac in (True, False):
+            options = RunOptions(**{**scenario.options_kwargs(), "ac": ac}, dt_s=dt, tolerance=args.tolerance,
+                                 charge_balance=False, initial_soc=args.initial_soc)
+            s = CoSimulation("WLTC", Climate(**scenario.climate_kwargs()), options).run().summary
+            fuel[ac] = s["fuel_l_per_100km_soc_corrected"]
+            if ac:
+                comp = s["compressor_electric_kWh"]
+        rows.append((dt, fuel[True], fuel[False], fuel[True] - fuel[False], comp))
+    fine = rows[-1][1:]
+    print(f"{'step s':>7} {'A/C l/100km':>12} {'vs finest':>10} {'A/C off':>9} {'vs finest':>10} "
+          f"{'cooling':>8} {'vs finest':>10} {'compr. kWh':>11} {'vs finest':>10}")
+    for dt, *values in rows:
+        cells = " ".join(f"{v:{w}.4f} {100 * (v / f - 1):+9.2f}%" for v, f, w in zip(values, fine, (12, 9, 8, 11)))
+        print(f"{dt:7.4f} {cells}")
 
 if __name__ == "__main__":
     main()

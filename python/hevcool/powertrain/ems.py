@@ -15,7 +15,10 @@ Modes (first rule that applies):
 ``ev``                 traction with the target speed below ``hybrid_speed_threshold`` (24 km/h;
                        a running engine keeps running down to threshold - hysteresis), SoC >=
                        ``soc_ev_min``, and the e-machine and battery can deliver the request
-                       within ``ev_max_power``: clutch open, engine off.
+                       within ``ev_max_power``: clutch open, engine off. Within
+                       ``engine_min_dwell`` of its last start or stop the engine holds its
+                       state instead of following the speed rule (a stopped engine starts
+                       early only where EV drive cannot carry the request).
 ``hybrid``             otherwise: clutch closed (slipping below idle speed), the engine delivers
                        the request; the e-machine boosts when the engine is at full load, and
                        otherwise follows a SoC feedback (:meth:`RuleBasedEms.feedback_power`):
@@ -83,7 +86,7 @@ class RuleBasedEms:
 
     def decide(self, f_req: float, v_mean: float, v_target: float, v0: float, gear: int,
                engine_was_on: bool, charge_event: bool, soc: float, p_dis_max: float,
-               p_chg_max: float, p_aux: float) -> tuple:
+               p_chg_max: float, p_aux: float, engine_held: bool = False) -> tuple:
         """Choose the mode and the torques for one step.
 
         Args:
@@ -93,6 +96,8 @@ class RuleBasedEms:
             v0: vehicle speed at the start of the step, m/s.
             gear: gear at the start of the step.
             engine_was_on: whether the engine ran in the previous step.
+            engine_held: whether the engine is within its minimum dwell after a start or stop:
+                in traction it then keeps ``engine_was_on`` instead of the speed rule.
             charge_event: charge-event flag (see :meth:`update_charge_event`).
             soc: state of charge, -.
             p_dis_max, p_chg_max: battery terminal power limits for this step, W (>= 0).
@@ -138,7 +143,10 @@ class RuleBasedEms:
             return (BRAKING, gear, False, 0.0, 0.0, w_in, t_em, f_pt, min(f_req - f_pt, 0.0))
 
         t_req = dl.input_torque(f_req, gear, w_in)
-        want_engine = v_target > self.v_on or (engine_was_on and v_target > self.v_off)
+        if engine_held:
+            want_engine = engine_was_on
+        else:
+            want_engine = v_target > self.v_on or (engine_was_on and v_target > self.v_off)
         if not want_engine and soc >= p.soc_ev_min:
             p_ev_avail = p_dis_max - p_aux
             if t_req <= em.max_torque(w_in) and t_req * w_in <= p.ev_max_power_W and \

@@ -113,6 +113,7 @@ class PowertrainState:
     distance_m: float = 0.0
     fuel_mass_kg: float = 0.0
     engine_starts: int = 0
+    engine_switch_time_s: float = -math.inf
 
 
 class Powertrain:
@@ -143,6 +144,7 @@ class Powertrain:
         self._lhv = p.fuel.lower_heating_value_J_kg
         self._eta_dcdc = p.electrical.dcdc_efficiency
         self._lv_base = p.electrical.lv_base_load_W
+        self._min_dwell = p.ems.engine_min_dwell_s
         self.reset(initial_soc=initial_soc)
 
     @property
@@ -172,20 +174,21 @@ class Powertrain:
         self._dist = 0.0
         self._fuel = 0.0
         self._starts = 0
+        self._switch_t = -math.inf  # start of the step in which the engine last started or stopped, s
 
     def get_state(self) -> PowertrainState:
         """A snapshot of the dynamic state."""
         return PowertrainState(self._t, self._v, self._vt_prev, self._integral, self._gear,
                                self._engine_on, self._charge_event, self._soc, self._dist,
-                               self._fuel, self._starts)
+                               self._fuel, self._starts, self._switch_t)
 
     def set_state(self, state: PowertrainState) -> None:
         """Restore a snapshot taken with :meth:`get_state`."""
         (self._t, self._v, self._vt_prev, self._integral, self._gear, self._engine_on,
-         self._charge_event, self._soc, self._dist, self._fuel, self._starts) = (
+         self._charge_event, self._soc, self._dist, self._fuel, self._starts, self._switch_t) = (
             state.time_s, state.speed_mps, state.target_prev_mps, state.speed_error_integral_m,
             state.gear, state.engine_on, state.charge_event, state.soc, state.distance_m,
-            state.fuel_mass_kg, state.engine_starts)
+            state.fuel_mass_kg, state.engine_starts, state.engine_switch_time_s)
 
     def copy(self) -> "Powertrain":
         """An independent copy with the same state (parameters and component models shared)."""
@@ -271,9 +274,10 @@ class Powertrain:
 
         # energy management
         charge_event = self.ems.update_charge_event(self._charge_event, soc)
+        held = self._t - self._switch_t < self._min_dwell - 1e-9 * dt
         mode, gear, clutch, w_eng, t_eng, w_em, t_em, f_pt, f_brake = self.ems.decide(
             f_req, v_mean, v_target, v0, self._gear, self._engine_on, charge_event, soc,
-            p_dis, p_chg, p_aux)
+            p_dis, p_chg, p_aux, held)
 
         # vehicle (eq. 13)
         v1 = dyn.end_speed(v0, f_pt + f_brake, dt)
@@ -283,7 +287,7 @@ class Powertrain:
             v_mean = 0.5 * (v0 + v1)
             mode, gear, clutch, w_eng, t_eng, w_em, t_em, f_pt, f_brake = self.ems.decide(
                 f_req, v_mean, v_target, v0, self._gear, self._engine_on, charge_event, soc,
-                p_dis, p_chg, p_aux)
+                p_dis, p_chg, p_aux, held)
             v1 = dyn.end_speed(v0, f_pt + f_brake, dt)
         v_avg = 0.5 * (v0 + v1)
         f_rr, f_aero = dyn.road_load(v0, v1)
@@ -327,6 +331,8 @@ class Powertrain:
             self._integral += err * dt
         if clutch and not self._engine_on:
             self._starts += 1
+        if clutch != self._engine_on:
+            self._switch_t = self._t  # the new state holds from the start of this step
         self._t += dt
         self._v = v1
         self._vt_prev = v_target

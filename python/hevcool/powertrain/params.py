@@ -193,6 +193,7 @@ class EmsParams:
     """Rule-based energy management."""
     hybrid_speed_threshold_mps: float    #: engine runs above this speed (paper: 24 km/h)
     hybrid_speed_hysteresis_mps: float   #: a running engine stops below threshold - this
+    engine_min_dwell_s: float            #: in traction the engine holds its on/off state this long, s
     ev_max_power_W: float                #: EV mode only up to this e-machine shaft power
     soc_window_low: float                #: a charge event starts below this SoC (paper: 0.50)
     soc_charge_end: float                #: the charge event ends at this SoC
@@ -611,6 +612,7 @@ def _parse(raw: dict[str, Any], path: str, source_file: str) -> VehicleParams:
     ems = EmsParams(
         hybrid_speed_threshold_mps=t.num("hybrid_speed_threshold_kmh", 0.0, 200.0, scale=KMH),
         hybrid_speed_hysteresis_mps=t.num("hybrid_speed_hysteresis_kmh", 0.0, 50.0, scale=KMH),
+        engine_min_dwell_s=t.num("engine_min_dwell_s", 0.0, 600.0),
         ev_max_power_W=t.num("ev_max_power_kW", 0.0, 500.0) * 1e3,
         soc_window_low=t.num("soc_window_low", battery.soc_min, battery.soc_max),
         soc_charge_end=t.num("soc_charge_end", battery.soc_min, battery.soc_max),
