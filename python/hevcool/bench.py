@@ -16,7 +16,8 @@ import platform
 import time
 from pathlib import Path
 
-__all__ = ["PAPER_TIMES_S", "TARGETS_S", "scenarios", "run_benchmarks", "profile", "main"]
+__all__ = ["PAPER_TIMES_S", "TARGETS_S", "scenarios", "run_benchmarks", "run_batch_benchmark",
+           "run_command_benchmark", "profile", "main"]
 
 #: Table 5 of the paper (Core i7-2600, 16 GB): simulation times in s
 PAPER_TIMES_S = {
@@ -28,13 +29,18 @@ PAPER_TIMES_S = {
     "full model WLTC hot": 431.0,
 }
 
-#: Targets on the project's 2-core machine (issues 5 and 9): wall time in s at most
+#: Targets on the project's 2-core machine (issues 5, 9, 13 and 20): wall time in s at most
 TARGETS_S = {
     "powertrain WLTC": 0.05,
-    "full model WLTC hot": 1.0,
-    "full model WLTC hot, charge-balanced": 2.5,
-    "annual default, 2 workers": 120.0,     # issue 13
+    "full model WLTC hot": 0.3,
+    "full model WLTC hot, charge-balanced": 0.7,
+    "annual default, 2 workers": 120.0,
 }
+#: Issue 20: the whole ``hevcool run`` command at most this multiple of its own simulation time
+COMMAND_RATIO_TARGET = 1.5
+#: Issue 20: WLTC hot cases per second through the batch API (the sweep engine) on 2 workers
+BATCH_TARGET_CASES_PER_S = 4.0
+BATCH_CASES = 64
 
 
 def _cabin_pull_down():
@@ -155,6 +161,57 @@ def run_annual_benchmarks() -> dict:
     return results
 
 
+def batch_cases(n: int = BATCH_CASES) -> list[dict]:
+    """``n`` WLTC hot cases (35 °C, 800 W/m², 40 %, one pass from SoC 0.633) that differ in the
+    vehicle's test mass (2300-2760 kg), as a calibration or an optimisation sends them."""
+    masses = [2300.0 + 460.0 * i / max(n - 1, 1) for i in range(n)]
+    return [{"cycle": "WLTC", "ambient_C": 35.0, "solar_W_m2": 800.0, "rh_percent": 40.0,
+             "charge_balance": False, "initial_soc": 0.633, "vehicle.vehicle.test_mass_kg": m}
+            for m in masses]
+
+
+def run_batch_benchmark(workers: int = 2, n: int = BATCH_CASES) -> dict:
+    """Throughput of the batch API: :func:`~hevcool.sweep.run_sweep` of :func:`batch_cases` in
+    ``workers`` local processes (each worker reuses its FMU instances), into a fresh folder."""
+    import tempfile
+
+    from .sweep import run_sweep
+
+    cases = batch_cases(n)
+    with tempfile.TemporaryDirectory() as out:
+        t0 = time.perf_counter()
+        result = run_sweep(cases, out, executor="processes", workers=workers, resume=False, plots=False)
+        wall = time.perf_counter() - t0
+    if result.n_failed:
+        raise RuntimeError(f"batch benchmark: {result.n_failed} of {n} cases failed")
+    rate = n / wall
+    return {f"batch {n} x WLTC hot, {workers} workers": {
+        "wall_time_s": wall, "runs": 1, "cases": n, "cases_per_s": rate, "cases_per_s_per_worker": rate / workers,
+        "target_cases_per_s": BATCH_TARGET_CASES_PER_S, "target_met": rate >= BATCH_TARGET_CASES_PER_S}}
+
+
+def run_command_benchmark(repeat: int = 3) -> dict:
+    """The whole ``hevcool run --cycle WLTC`` command (a new process: imports, FMU check, the
+    charge-balanced simulation, CSV, summary and plot) against the simulation time it reports."""
+    import statistics
+    import subprocess
+    import sys
+    import tempfile
+
+    walls, sims = [], []
+    for _ in range(repeat + 1):  # the first run builds or checks the FMUs and warms the caches
+        with tempfile.TemporaryDirectory() as out:
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "hevcool", "run", "--cycle", "WLTC", "--out", out],
+                           check=True, capture_output=True)
+            walls.append(time.perf_counter() - t0)
+            sims.append(json.loads((Path(out) / "summary.json").read_text())["wall_time_s"])
+    wall, sim = statistics.median(walls[1:]), statistics.median(sims[1:])
+    return {"hevcool run --cycle WLTC (command)": {
+        "wall_time_s": wall, "runs": repeat, "simulation_s": sim, "command_to_simulation": wall / sim,
+        "target_ratio": COMMAND_RATIO_TARGET, "target_met": wall / sim <= COMMAND_RATIO_TARGET}}
+
+
 def run_benchmarks(repeat: int = 5) -> dict:
     results = {}
     for name, run in scenarios().items():
@@ -206,6 +263,9 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--out", default="out/bench.json")
     parser.add_argument("--no-annual", action="store_true", help="leave out the default annual run (minutes)")
+    parser.add_argument("--no-batch", action="store_true",
+                        help=f"leave out the batch throughput ({BATCH_CASES} WLTC hot cases) and the whole "
+                             f"`hevcool run` command")
     parser.add_argument("--profile", metavar="SCENARIO",
                         help="profile this scenario instead (e.g. 'full model WLTC hot'): call tree on "
                              "stdout, HTML report in out/profile.html")
@@ -216,6 +276,9 @@ def main(argv=None) -> int:
         print(f"wrote {out}")
         return 0
     results = run_benchmarks(args.repeat)
+    if not args.no_batch:
+        results.update(run_batch_benchmark())
+        results.update(run_command_benchmark())
     if not args.no_annual:
         results.update(run_annual_benchmarks())
     for base in ("sweep 4 x NEDC", "annual default"):
@@ -231,6 +294,14 @@ def main(argv=None) -> int:
         target = ""
         if "target_s" in r:
             target = f"  target <= {r['target_s']:g} s: {'met' if r['target_met'] else 'NOT met'}"
+        if "cases_per_s" in r:
+            ratio = f"{r['cases_per_s']:.2f}/s"
+            target = (f"  {r['cases_per_s_per_worker']:.2f} cases/s per worker; target >= "
+                      f"{r['target_cases_per_s']:g} cases/s: {'met' if r['target_met'] else 'NOT met'}")
+        if "command_to_simulation" in r:
+            ratio = f"{r['command_to_simulation']:.2f}x sim"
+            target = (f"  simulation {r['simulation_s']:.2f} s; target <= {r['target_ratio']:g}x: "
+                      f"{'met' if r['target_met'] else 'NOT met'}")
         print(f"{name:42s} {r['wall_time_s']:9.3f}s {paper:>8s} {ratio:>9s}{target}")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

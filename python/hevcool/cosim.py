@@ -653,10 +653,11 @@ class CoSimulation:
         df = pd.concat([pt, th, cb, ctl], axis=1)
         o = self.options
         df = pd.concat([df, comfort_timeseries(df, self.cabin_parameters, o.clothing_clo, o.metabolic_met)], axis=1)
-        df.attrs["units"] = {col: units.get(col) or COMFORT_COLUMNS.get(col) or _unit_from_suffix(col)
-                             for col in df.columns}
         summary = self._summary(df, soc0, start, wall) if m > 0 else {"complete": False}
         summary["complete"] = complete
+        # the units last: pandas deep-copies attrs into every frame or column derived from df
+        df.attrs["units"] = {col: units.get(col) or COMFORT_COLUMNS.get(col) or _unit_from_suffix(col)
+                             for col in df.columns}
         return RunResult(df, summary, complete)
 
     def _summary(self, df: pd.DataFrame, soc0: float, start: StartState, wall: float) -> dict:
