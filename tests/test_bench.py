@@ -17,8 +17,13 @@ def test_report_has_paper_ratios_targets_and_the_machine(monkeypatch, tmp_path, 
             time.sleep(seconds)
         return run
 
+    def full_model():
+        calls.append("full model WLTC hot")
+        time.sleep(0.06)
+        return type("Run", (), {"summary": {"fuel_l_per_100km_soc_corrected": 7.51283 * 1.001}})()
+
     fake = {"powertrain WLTC": scenario("powertrain WLTC", 0.0),
-            "full model WLTC hot": scenario("full model WLTC hot", 0.06),
+            "full model WLTC hot": full_model,
             "sweep 4 x NEDC, 1 worker": scenario("1 worker", 0.02),
             "sweep 4 x NEDC, 2 workers": scenario("2 workers", 0.01)}
     monkeypatch.setattr(bench, "scenarios", lambda: fake)
@@ -32,11 +37,13 @@ def test_report_has_paper_ratios_targets_and_the_machine(monkeypatch, tmp_path, 
     hot, powertrain = r["full model WLTC hot"], r["powertrain WLTC"]
     assert hot["wall_time_s"] >= 0.06 and hot["target_met"] is False and hot["target_s"] == 0.05
     assert hot["speed_up_vs_paper"] == 431.0 / hot["wall_time_s"]
+    assert hot["fuel_change"] == pytest.approx(1e-3) and hot["fuel_unchanged"] is False
     assert powertrain["target_met"] is True and powertrain["paper_s"] == 26.0
     two = r["sweep 4 x NEDC, 2 workers"]
     assert two["speed_up_vs_1_worker"] == r["sweep 4 x NEDC, 1 worker"]["wall_time_s"] / two["wall_time_s"]
     printed = capsys.readouterr().out
     assert "full model WLTC hot" in printed and "target <= 0.05 s: NOT met" in printed
+    assert "fuel 7.5203 l/100 km (+0.100 %: CHANGED)" in printed
     assert [line for line in printed.splitlines() if line.startswith("powertrain WLTC")][0].endswith("s: met")
 
 

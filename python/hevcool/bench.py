@@ -36,6 +36,16 @@ TARGETS_S = {
     "full model WLTC hot, charge-balanced": 0.7,
     "annual default, 2 workers": 120.0,
 }
+#: SoC-corrected fuel (l/100 km) of the full-model scenarios before issue 20's speed levers
+#: (main 7912bf8, 2026-12-22): every lever must keep the results within 0.05 % of these
+FUEL_REFERENCE_L_PER_100KM = {
+    "full model NEDC mild": 6.132524,
+    "full model NEDC hot": 7.604962,
+    "full model WLTC mild": 6.670642,
+    "full model WLTC hot": 7.51283,
+    "full model WLTC hot, charge-balanced": 7.528137,
+}
+FUEL_TOLERANCE = 5e-4
 #: Issue 20: the whole ``hevcool run`` command at most this multiple of its own simulation time
 COMMAND_RATIO_TARGET = 1.5
 #: Issue 20: WLTC hot cases per second through the batch API (the sweep engine) on 2 workers
@@ -219,9 +229,14 @@ def run_benchmarks(repeat: int = 5) -> dict:
         times = []
         for _ in range(repeat):
             t0 = time.perf_counter()
-            run()
+            result = run()
             times.append(time.perf_counter() - t0)
         entry = {"wall_time_s": min(times), "runs": repeat}
+        if name in FUEL_REFERENCE_L_PER_100KM:
+            fuel, reference = result.summary["fuel_l_per_100km_soc_corrected"], FUEL_REFERENCE_L_PER_100KM[name]
+            entry.update(fuel_l_per_100km=fuel, fuel_reference_l_per_100km=reference,
+                         fuel_change=fuel / reference - 1.0,
+                         fuel_unchanged=abs(fuel / reference - 1.0) <= FUEL_TOLERANCE)
         if name in PAPER_TIMES_S:
             entry["paper_s"] = PAPER_TIMES_S[name]
             entry["speed_up_vs_paper"] = PAPER_TIMES_S[name] / min(times)
@@ -302,6 +317,9 @@ def main(argv=None) -> int:
             ratio = f"{r['command_to_simulation']:.2f}x sim"
             target = (f"  simulation {r['simulation_s']:.2f} s; target <= {r['target_ratio']:g}x: "
                       f"{'met' if r['target_met'] else 'NOT met'}")
+        if "fuel_change" in r:
+            target += (f"; fuel {r['fuel_l_per_100km']:.4f} l/100 km ({100 * r['fuel_change']:+.3f} %: "
+                       f"{'unchanged' if r['fuel_unchanged'] else 'CHANGED'})")
         print(f"{name:42s} {r['wall_time_s']:9.3f}s {paper:>8s} {ratio:>9s}{target}")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
