@@ -36,6 +36,8 @@ model RefrigerationFMU "Refrigeration circuit of the target vehicle (R134a), top
   output Units.HeatFlowRate Q_chiller "Chiller capacity (heat taken from the coolant)";
   output Units.HeatFlowRate Q_cond "Condenser heat (to the air)";
   output Units.HeatFlowRate Q_ihx "Heat moved by the internal heat exchanger";
+  output Units.HeatFlowRate Q_line
+    "Heat from the surroundings into the suction line (the gas at rest relaxing; 0 in operation)";
   output Units.Power P_shaft "Compressor shaft power (including the minimum-speed offset)";
   output Units.Power P_elec "Compressor electric power (including the minimum-speed offset)";
   output Units.Power P_elec_corr
@@ -150,6 +152,10 @@ model RefrigerationFMU "Refrigeration circuit of the target vehicle (R134a), top
   parameter Units.Volume V_liquid_line = 0.000136531 "Volume of the liquid line with the IHX liquid side";
   parameter Units.Volume V_suction_line = 0.000551593 "Volume of the suction line with the IHX suction side";
   parameter Real k_ihx(unit="1") = 0.9 "IHX: correction factor of the pipe correlation (eq. 12)";
+  parameter Units.ThermalConductance G_line_rest = 0.1
+    "Suction line: conductance between the gas at rest and the surroundings (ambient)";
+  parameter Units.MassFlowRate m_flow_line_rest = 0.0002
+    "Suction line: compressor flow below which the line is at rest (adiabatic in operation)";
 
   // ---- expansion valves ----------------------------------------------------------------------------
   parameter Units.Area A_max_txv1 = 4e-06 "TXV1: effective area, fully open";
@@ -240,14 +246,15 @@ model RefrigerationFMU "Refrigeration circuit of the target vehicle (R134a), top
     redeclare package Medium = Medium,
     A_hot=A_hot_ihx, A_flow_hot=A_flow_hot_ihx, D_h_hot=D_h_hot_ihx, A_cold=A_cold_ihx,
     A_flow_cold=A_flow_cold_ihx, D_h_cold=D_h_cold_ihx, V_hot=V_liquid_line,
-    V_cold=V_suction_line, k=k_ihx, h_hot_start=h_hi_start, h_cold_start=h_suc_start,
+    V_cold=V_suction_line, k=k_ihx, G_rest=G_line_rest, m_flow_rest=m_flow_line_rest,
+    h_hot_start=h_hi_start, h_cold_start=h_suc_start,
     p_hot_start=p_hi_start, p_cold_start=p_lo_start,
     p_hot=p_h, dpdt_hot=dpdt_hi, p_cold=p_l, dpdt_cold=dpdt_lo,
     m_flow_hot_in_0=condenser.m_flow_out_0, k_hot_in=condenser.k_out, h_hot_in=condenser.h_out,
     m_flow_a_0=evaporator.m_flow_out_0, k_a=evaporator.k_out, h_a=evaporator.h_out,
     m_flow_b_0=chiller.m_flow_out_0, k_b=chiller.k_out, h_b=chiller.h_out,
     m_flow_hot=txv1.m_flow + txv2.m_flow, m_flow_cold=compressor.m_flow,
-    m_flow_a_design=txv1.m_flow, m_flow_b_design=txv2.m_flow)
+    m_flow_a_design=txv1.m_flow, m_flow_b_design=txv2.m_flow, T_amb=T_amb)
     "Internal heat exchanger with the liquid and suction line volumes";
   Components.ExpansionValve txv1(A_max=A_max_txv1, A_leak=A_leak_txv, SH_set=SH_set_txv1,
     k_p=k_p_txv, T_i=T_i_txv, I_start=I_txv_start, p_in_start=p_hi_start,
@@ -300,6 +307,7 @@ equation
   Q_chiller = chiller.Q_clnt;
   Q_cond = condenser.Q_flow;
   Q_ihx = ihx.Q_flow;
+  Q_line = ihx.Q_rest;
   P_shaft = compressor.P_shaft;
   P_elec = compressor.P_elec;
   P_elec_corr = compressor.P_elec_corr;

@@ -93,6 +93,8 @@ COMPONENT_DEFAULTS = {
     "D_h_cold_ihx": ("InternalHeatExchanger", "D_h_cold"),
     "V_liquid_line": ("InternalHeatExchanger", "V_hot"),
     "V_suction_line": ("InternalHeatExchanger", "V_cold"),
+    "G_line_rest": ("InternalHeatExchanger", "G_rest"),
+    "m_flow_line_rest": ("InternalHeatExchanger", "m_flow_rest"),
 }
 
 RHO_AL = 2700.0  # kg/m3, aluminium

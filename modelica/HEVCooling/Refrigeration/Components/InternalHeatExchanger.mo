@@ -18,6 +18,10 @@ model InternalHeatExchanger "Internal heat exchanger (IHX) between liquid line a
   parameter Units.MassFlowRate m_flow_small = 1e-6
     "Flow regularisation in the correlations and capacity rates (far below the offset flows, so that
     the heat rate never exceeds what the actual flows can carry)";
+  parameter Units.ThermalConductance G_rest = 0.1
+    "Conductance between the suction gas at rest and the line's surroundings";
+  parameter Units.MassFlowRate m_flow_rest = 2e-4
+    "Compressor flow below which the suction line is at rest (weight 1/(1 + (m/m_flow_rest)^2))";
   // ---- initial values ----------------------------------------------------------------------------
   parameter Units.SpecificEnthalpy h_hot_start = 2.6e5 "Initial specific enthalpy, high-pressure side";
   parameter Units.SpecificEnthalpy h_cold_start = 4.1e5 "Initial specific enthalpy, low-pressure side";
@@ -42,8 +46,10 @@ model InternalHeatExchanger "Internal heat exchanger (IHX) between liquid line a
   input Units.MassFlowRate m_flow_cold "Design flow of the low-pressure side (compressor flow)";
   input Units.MassFlowRate m_flow_a_design "Design flow of branch a (valve 1) for the inlet mixture";
   input Units.MassFlowRate m_flow_b_design "Design flow of branch b (valve 2) for the inlet mixture";
+  input Units.Temperature T_amb "Temperature of the suction line's surroundings";
   // ---- outputs ---------------------------------------------------------------------------------------
   output Units.HeatFlowRate Q_flow "Heat flow rate from the liquid to the suction gas";
+  output Units.HeatFlowRate Q_rest "Heat flow rate from the surroundings into the suction gas at rest";
   output Units.Mass M_hot "Refrigerant mass, high-pressure side";
   output Units.Mass M_cold "Refrigerant mass, low-pressure side";
   output Units.MassFlowRate m_flow_hot_out "Liquid leaving to the valves (mass balance)";
@@ -118,6 +124,8 @@ equation
   NTU = UA/C_min;
   eps = BaseClasses.counterflowEffectiveness(NTU, C_min/C_max);
   Q_flow = eps*C_min*(T_hot_in - T_cold_in);
+  // the suction gas at rest relaxes to the line's surroundings (adiabatic line in operation)
+  Q_rest = G_rest*(T_amb - T_cold_out)/(1 + (m_flow_cold/m_flow_rest)^2);
   // volumes
   hot.dpdt = dpdt_hot;
   hot.m_flow_in_0 = m_flow_hot_in_0;
@@ -131,7 +139,7 @@ equation
   cold.m_flow_b_0 = m_flow_b_0;
   cold.k_b = k_b;
   cold.h_b = h_b;
-  cold.Q_flow = Q_flow;
+  cold.Q_flow = Q_flow + Q_rest;
   M_hot = hot.M;
   M_cold = cold.M;
   m_flow_hot_out = hot.m_flow_out;
@@ -158,6 +166,18 @@ times the paper's correction factor <code>k = 0.90</code> (eq. 12). Capacity rat
 Reynolds numbers use the design flows (valve flows on the liquid side, compressor flow on the
 suction side), the suction inlet state the valve-flow-weighted mixture of the evaporator and
 chiller outlets. The wall is not a state (thin tube, small mass).</li>
+<li>Suction line at rest: <code>Q_rest = G_rest (T_amb - T_cold,out)/(1 + (m/m_rest)^2)</code>
+with the compressor flow <code>m</code>. In operation the lines are adiabatic, as in the paper
+(their heat exchange with the surroundings, a few tenths of a W/K, is small against the
+enthalpy flow, and the calibration rests on that): the weight is below 2e-3 above 5 g/s. With the compressor
+stopped the gas stands still (the compressor's offset flow, 1e-6 to 2e-5 kg/s, leaves the weight
+at 1), and this exchange is what sets its temperature: the 1.5 g of vapour in the line at
+-40 C hold 1.2 J/K. Without it the gas had no tie to anything at rest, and the small transient
+energy errors of the cell formulation (see
+<a href=\"modelica://HEVCooling.Refrigeration.BaseClasses.EnthalpyCell\">EnthalpyCell</a>: the
+coupling limiter and the smooth upwind weights, while liquid flashed by a falling low-side
+pressure moves through the line) heated it without bound, from 233 to 1077 K in 900 s of a
+-40 C soak, and CVODE failed.</li>
 <li>Volumes: the heat leaves the liquid cell and enters the suction cell, whose outflow is the
 compressor inlet state. Liquid properties for the liquid side, vapour properties for the
 suction side (saturated, at the side pressure).</li>
