@@ -25,6 +25,7 @@ CoolProp = pytest.importorskip("CoolProp.CoolProp")
 
 from hevcool import cosim  # noqa: E402
 from hevcool.cosim import Climate, CoSimulation, RunOptions  # noqa: E402
+from hevcool.control import NO_REHEAT_K  # noqa: E402
 from hevcool.cycles import load_cycle  # noqa: E402
 from hevcool.fmu import FMUInstances, FMUModel  # noqa: E402
 
@@ -152,3 +153,63 @@ def test_the_whole_envelope_runs(ac, fmus, pool):
         except Exception as exc:  # collect them all: the message lists every climate that fails
             failed.append(f"{T_C} °C, {solar} W/m², {rh} %: {type(exc).__name__}: {str(exc)[:200]}")
     assert not failed, "\n".join(failed)
+
+
+# -- the cold sun soak (issue 19) -------------------------------------------------------------------------
+
+#: the parked circuit's inputs during a soak (as CoSimulation.soak sets them)
+PARKED = {"n_comp": 0.0, "txv1_open": 0.0, "txv2_open": 0.0, "m_flow_blower": 0.0, "v_veh": 0.0, "Q_gen": 0.0,
+          "pump_on": 0.0, "fan_speed": 0.0, "m_flow_air_engine": 0.0, "T_vent_set": NO_REHEAT_K}
+#: Upper bound of the discharge and suction temperatures of a parked circuit over the ambient, K.
+#: By the second law nothing in it gets warmer than its warmest boundary (all at the ambient here;
+#: the stopped compressor's offset work is below 1 mW), nor colder than its cold end, the boiling
+#: low side (whose saturation temperature the compressor's offset flow pumps a little below the
+#: ambient). What is left above the ambient comes from the transient energy errors of the cell
+#: formulation (EnthalpyCell: limiter, smooth upwind weights), about 0.3 W against the suction
+#: line's 0.1 W/K: +4.2 K at most (-40 °C, after 840 s). Before the suction line relaxed at rest
+#: the discharge reached +120 K at -20 °C and CVODE failed from -25 °C down.
+PARKED_EXCESS_K = 5.0
+
+
+@pytest.mark.parametrize("T_C", [-40, -35, -30, -25, -20, 43])
+def test_a_parked_circuit_stays_between_its_boundary_temperatures(T_C, fmus):
+    """Two hours parked, everything at ``T_C``: the discharge and suction temperatures stay between
+    the low side's saturation temperature (- 1 K) and the ambient + PARKED_EXCESS_K, and the
+    charge is conserved."""
+    T_K = T_C + 273.15
+    names = ["T_discharge", "refrigeration.T_suc", "refrigeration.T_sat_lo", "refrigeration.m_charge"]
+    rows = []
+    with soaked(fmus["ThermalSystem"], T_K) as model:
+        for _ in range(120):
+            model.set({**PARKED, "T_amb": T_K, "T_evap_in": T_K, "T_cabin_int": T_K}, allowed=("input",))
+            model.step(60.0)
+            rows.append(model.get(names))
+    T_dis, T_suc, T_sat_lo, charge = np.array(rows).T
+    for T in (T_dis, T_suc):
+        assert (T > T_sat_lo - 1.0).all() and (T < T_K + PARKED_EXCESS_K).all(), \
+            ((T - T_sat_lo).min(), T.max() - T_K)
+    assert np.abs(charge / charge[0] - 1.0).max() < 1e-9
+
+
+@pytest.mark.parametrize("T_C, cycle", [(-40, "WLTC"), (-40, "NEDC"), (-35, "WLTC"), (-30, "NEDC")])
+def test_the_cold_sun_soak_and_drive_run_and_balance(T_C, cycle, fmus, pool):
+    """``hevcool run --ambient=-40 --soak sun --soak-hours 1`` failed in CVODE below about -30 °C
+    (the parked suction gas heated without bound). Now soak and drive complete, the discharge stays
+    between the coldest and the warmest boundary of the circuit (give or take the parked excess),
+    the charge is conserved and the energy balances close as in test_cosim (0.5 %)."""
+    climate = Climate(T_C + 273.15, 800.0, 0.4)
+    result = CoSimulation(load_cycle(cycle), climate, RunOptions(soak="sun", soak_hours=1.0, charge_balance=False),
+                          fmus=fmus, instances=pool).run()
+    assert result.complete and result.summary["soak_hours"] == pytest.approx(1.0)
+    df, e = result.timeseries, result.summary["energy_balance"]
+    boundaries = df[["thermal.T_evap_blower_out", "thermal.T_clnt_in", "thermal.T_batt"]]
+    lowest = min(climate.ambient_K, boundaries.min().min())
+    highest = max(climate.ambient_K, boundaries.max().max())
+    assert df["thermal.T_discharge"].between(lowest - 1.0, highest + PARKED_EXCESS_K).all(), \
+        (df["thermal.T_discharge"].min() - lowest, df["thermal.T_discharge"].max() - highest)
+    charge = df["thermal.charge"].to_numpy()
+    assert np.abs(charge / charge[0] - 1.0).max() < 1e-3
+    assert abs(e["residual_J"]) < 5e-3 * e["fuel_energy_J"]
+    loads = e["compressor_electric_J"] + e["blower_electric_J"] + e["pump_electric_J"] + e["condenser_fan_electric_J"]
+    assert abs(e["thermal_loads_residual_J"]) < 5e-3 * loads
+    assert abs(e["battery_cabin_heat_residual_J"]) < 5e-3 * abs(e["battery_to_cabin_heat_J"])

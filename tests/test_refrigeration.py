@@ -97,7 +97,7 @@ def _constant(n_rpm, txv1, txv2, T_amb=316.15, v=0.0, T_air=313.15, X=0.014, T_c
 
 OUTS = ["Q_evap", "Q_chiller", "Q_cond", "P_shaft", "P_elec", "P_elec_corr", "m_charge", "p_suc", "p_dis",
         "SH_evap", "SH_chiller", "T_air_off", "T_clnt_out", "m_flow_comp", "m_flow_txv1", "m_flow_txv2",
-        "Q_evap_sens", "Q_evap_lat", "fill_receiver"]
+        "Q_evap_sens", "Q_evap_lat", "fill_receiver", "Q_line"]
 
 
 @pytest.mark.parametrize("txv1, txv2, shut", [(1.0, 0.0, "Q_chiller"), (0.0, 1.0, "Q_evap")])
@@ -115,8 +115,9 @@ def test_energy_balance_at_steady_state(fmu, txv1, txv2):
     df = simulate(fmu, 1500.0, inputs=_constant(4000, txv1, txv2), outputs=OUTS, step=5.0, tolerance=1e-6)
     s = df.iloc[-1]
     assert abs(df["Q_cond"].iloc[-1] - df["Q_cond"].iloc[-2]) < 1e-4 * s["Q_cond"], "not at steady state"
-    balance = s["P_shaft"] + s["Q_evap"] + s["Q_chiller"] - s["Q_cond"]
+    balance = s["P_shaft"] + s["Q_evap"] + s["Q_chiller"] + s["Q_line"] - s["Q_cond"]
     assert abs(balance) < 0.01 * s["Q_cond"], (balance, s.to_dict())
+    assert abs(s["Q_line"]) < 1e-3  # the suction line is adiabatic in operation
     # at steady state the refrigerant flows balance: compressor = valves
     assert s["m_flow_comp"] == pytest.approx(s["m_flow_txv1"] + s["m_flow_txv2"], rel=1e-6)
     assert s["Q_evap"] == pytest.approx(s["Q_evap_sens"] + s["Q_evap_lat"], rel=1e-12)
