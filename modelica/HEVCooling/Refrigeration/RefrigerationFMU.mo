@@ -371,6 +371,11 @@ about <code>n_small</code>, shut valves leak through <code>A_leak_txv</code>, th
 side never sees less than <code>m_flow_air_small</code>, the chiller coolant side never less
 than <code>m_flow_clnt_small</code>. All outputs are the model's actual flows;
 <code>P_elec_corr</code> removes the compressor offset's energy.</p>
+<p><b>At rest</b> the suction line's gas relaxes to the ambient through
+<code>G_line_rest</code> (output <code>Q_line</code>); the weight
+<code>1/(1 + (m_comp/m_flow_line_rest)^2)</code> keeps the lines adiabatic in operation, as in the
+paper (see <a href=\"modelica://HEVCooling.Refrigeration.Components.InternalHeatExchanger\">
+InternalHeatExchanger</a>).</p>
 <p>Parameters and their sources: <code>python/hevcool/data/refrigeration.toml</code> (the defaults
 here equal it); design notes: <code>docs/refrigeration.md</code>.</p>
 </html>"));
