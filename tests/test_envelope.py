@@ -25,7 +25,6 @@ CoolProp = pytest.importorskip("CoolProp.CoolProp")
 
 from hevcool import cosim  # noqa: E402
 from hevcool.cosim import Climate, CoSimulation, RunOptions  # noqa: E402
-from hevcool.control import NO_REHEAT_K  # noqa: E402
 from hevcool.cycles import load_cycle  # noqa: E402
 from hevcool.fmu import FMUInstances, FMUModel  # noqa: E402
 
@@ -157,9 +156,6 @@ def test_the_whole_envelope_runs(ac, fmus, pool):
 
 # -- the cold sun soak (issue 19) -------------------------------------------------------------------------
 
-#: the parked circuit's inputs during a soak (as CoSimulation.soak sets them)
-PARKED = {"n_comp": 0.0, "txv1_open": 0.0, "txv2_open": 0.0, "m_flow_blower": 0.0, "v_veh": 0.0, "Q_gen": 0.0,
-          "pump_on": 0.0, "fan_speed": 0.0, "m_flow_air_engine": 0.0, "T_vent_set": NO_REHEAT_K}
 #: Upper bound of the discharge and suction temperatures of a parked circuit over the ambient, K.
 #: By the second law nothing in it gets warmer than its warmest boundary (all at the ambient here;
 #: the stopped compressor's offset work is below 1 mW), nor colder than its cold end, the boiling
@@ -181,7 +177,7 @@ def test_a_parked_circuit_stays_between_its_boundary_temperatures(T_C, fmus):
     rows = []
     with soaked(fmus["ThermalSystem"], T_K) as model:
         for _ in range(120):
-            model.set({**PARKED, "T_amb": T_K, "T_evap_in": T_K, "T_cabin_int": T_K}, allowed=("input",))
+            model.set({**cosim.PARKED_INPUTS, "T_amb": T_K, "T_evap_in": T_K, "T_cabin_int": T_K}, allowed=("input",))
             model.step(60.0)
             rows.append(model.get(names))
     T_dis, T_suc, T_sat_lo, charge = np.array(rows).T

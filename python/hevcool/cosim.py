@@ -52,7 +52,7 @@ from .scenarios import DEFAULT_CLOTHING_CLO, DEFAULT_METABOLIC_MET
 from .vehicle import Vehicle, default_vehicle
 
 __all__ = ["RUN_TOLERANCE", "Climate", "RunOptions", "RunResult", "RunError", "CoSimulation", "StartState", "cycle_following", "run_case",
-           "flat_summary", "FMU_NAMES", "SOAKS", "as_vehicle", "vehicle_fmus"]
+           "flat_summary", "FMU_NAMES", "PARKED_INPUTS", "SOAKS", "as_vehicle", "vehicle_fmus"]
 
 #: the FMUs the master steps, by their role (the thermal system is the FMU of the vehicle's refrigerant)
 FMU_NAMES = ("Cabin", "ThermalSystem")
@@ -100,6 +100,10 @@ SOAK_STEP_S = 60.0
 SOAK_SATURATION_MARGIN_K = 0.5
 #: the longest sun soak, s (a margin is reached within a day in every climate of the envelope)
 SOAK_MAX_S = 3 * 86400.0
+#: the thermal-system FMU's inputs in a parked vehicle, besides the climate's (compressor, valves,
+#: blower, pump and fans off, no reheat, engine off)
+PARKED_INPUTS = {"n_comp": 0.0, "txv1_open": 0.0, "txv2_open": 0.0, "m_flow_blower": 0.0, "v_veh": 0.0,
+                 "Q_gen": 0.0, "pump_on": 0.0, "fan_speed": 0.0, "m_flow_air_engine": 0.0, "T_vent_set": NO_REHEAT_K}
 #: the columns of a soak trace (:meth:`CoSimulation.soak`): time in s, cabin and battery temperatures in K
 SOAK_TRACE = ("time_s", "T_air", "T_int_up", "T_int_low", "T_glass", "T_wall", "T_batt")
 
@@ -478,9 +482,7 @@ class CoSimulation:
                                     self.options.tolerance)
         cabin.initialize(inputs)
         T_int_low, W_amb = cabin.get(["T_int_low", "W_amb"])
-        parked = {"n_comp": 0.0, "txv1_open": 0.0, "txv2_open": 0.0, "m_flow_blower": 0.0, "T_evap_in": T_amb,
-                  "X_evap_in": float(W_amb), "v_veh": 0.0, "T_amb": T_amb, "Q_gen": 0.0, "pump_on": 0.0,
-                  "fan_speed": 0.0, "m_flow_air_engine": 0.0, "T_vent_set": NO_REHEAT_K}
+        parked = {**PARKED_INPUTS, "T_evap_in": T_amb, "X_evap_in": float(W_amb), "T_amb": T_amb}
         thermal.initialize({**parked, "T_cabin_int": float(T_int_low)})
         E_cabin, = thermal.get(["E_batt_cabin"])
         n_max = int(round((SOAK_MAX_S if duration_s is None else duration_s) / SOAK_STEP_S))
