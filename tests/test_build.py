@@ -293,7 +293,7 @@ def test_omc_that_dies_is_reported_as_such(monkeypatch, tmp_path):
     monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
     omc.omc_version.cache_clear()
     try:
-        with pytest.raises(fmu_builder.BuildError, match=r"^omc failed to build HEVCooling\.Cabin\.CabinFMU: "
+        with pytest.raises(fmu_builder.BuildError, match=r"^omc failed to build Cabin_defaults: "
                                                    r"omc exited with status 3 \(log: .*Cabin\.omc\.log\)$"):
             fmu_builder.build_fmu("Cabin", out_dir=tmp_path, tool="omc")
     finally:
@@ -332,3 +332,97 @@ esac
         assert args[-2] == "-l:libsundials_core.a"
     else:
         assert "-l:libsundials_core.a" not in args
+
+
+@pytest.fixture
+def rc_data(tmp_path, monkeypatch):
+    """BuildTests.RCNetwork with a data file that is the home of C1 and of T_amb's start."""
+    from hevcool.fmu_builder import defaults
+
+    data = tmp_path / "data"
+    data.mkdir()
+    (data / "rc.toml").write_text('[parameters.C1]\nvalue = 800.0\nsource = "test"\n\n'
+                                  '[parameters.T_amb]\nvalue = 300.0\nsource = "test"\n')
+    monkeypatch.setattr(defaults, "DATA_DIR", data)
+    monkeypatch.setitem(defaults.MODEL_DEFAULTS, "BuildTests.RCNetwork", (defaults.Table("rc.toml", "parameters"),))
+    monkeypatch.setitem(fmu_builder.FMUS, "RCData", "BuildTests.RCNetwork")
+    return data / "rc.toml"
+
+
+def test_data_file_values_become_the_fmus_defaults(rc_data, tmp_path):
+    """pymoca path: the data file's values replace the .mo's nominal ones (C1 = 500, T_amb start
+    310) as the FMU's defaults, parameters bound to C1 follow, and the file is in the rebuild hash."""
+    from hevcool.fmu_builder.defaults import fmu_mismatches
+
+    guid = fmu_builder.source_guid("BuildTests.RCNetwork", LIBRARY)
+    fmu, _ = fmu_builder.build_fmu("RCData", out_dir=tmp_path / "out", library=LIBRARY)
+    with zipfile.ZipFile(fmu) as z:
+        variables = {v.get("name"): v for v in ET.fromstring(z.read("modelDescription.xml")).iter("ScalarVariable")}
+    assert float(variables["C1"].find("Real").get("start")) == 800.0
+    assert float(variables["T_amb"].find("Real").get("start")) == 300.0
+    assert fmu_mismatches(fmu, "BuildTests.RCNetwork") == []
+    with FMUModel(fmu) as model:
+        model.initialize()
+        assert model.get(["c2.C"])[0] == 1600.0  # C2 = 2 C1
+    rc_data.write_text(rc_data.read_text().replace("800.0", "900.0"))
+    assert fmu_builder.source_guid("BuildTests.RCNetwork", LIBRARY) != guid
+    assert fmu_mismatches(fmu, "BuildTests.RCNetwork") == [
+        "RCData.fmu: C1 defaults to 800.0, rc.toml parameters has 900.0"]
+
+
+def test_data_file_value_for_a_bound_or_unknown_parameter_is_a_one_line_error(rc_data, tmp_path):
+    rc_data.write_text('[parameters.C2]\nvalue = 1.0\nsource = "test"\n')
+    with pytest.raises(fmu_builder.BuildError, match=r"^BuildTests\.RCNetwork: parameter C2 is bound to an expression"):
+        fmu_builder.build_fmu("RCData", out_dir=tmp_path / "out", library=LIBRARY)
+    rc_data.write_text('[parameters.C3]\nvalue = 1.0\nsource = "test"\n')
+    with pytest.raises(fmu_builder.BuildError, match=r"rc\.toml: C3 is not declared by BuildTests\.RCNetwork$"):
+        fmu_builder.build_fmu("RCData", out_dir=tmp_path / "out", library=LIBRARY)
+
+
+def test_omc_builds_a_wrapper_with_the_data_file_values(rc_data, monkeypatch, tmp_path):
+    """omc path (a fake omc that keeps its script): the build writes ``RCData_defaults extends
+    BuildTests.RCNetwork(...)`` beside the FMU, loads it after the library and builds it."""
+    from hevcool.fmu_builder import omc
+
+    fake = tmp_path / "bin" / "omc"
+    fake.parent.mkdir()
+    kept = tmp_path / "kept.mos"
+    fake.write_text(f'#!/bin/sh\n[ "$1" = --version ] && echo "OpenModelica v0.0.0" && exit 0\ncp "$1" {kept}\nexit 3\n')
+    fake.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
+    omc.omc_version.cache_clear()
+    try:
+        with pytest.raises(fmu_builder.BuildError, match=r"^omc failed to build RCData_defaults"):
+            fmu_builder.build_fmu("RCData", out_dir=tmp_path / "out", library=LIBRARY, tool="omc")
+    finally:
+        omc.omc_version.cache_clear()
+    wrapper = tmp_path / "out" / "RCData.defaults.mo"
+    assert wrapper.read_text() == (
+        'model RCData_defaults "Two capacities in series between a prescribed temperature and each other"\n'
+        "  extends BuildTests.RCNetwork(\n"
+        "    C1 = 800.0,\n"
+        "    T_amb(start = 300.0));\n"
+        "end RCData_defaults;\n")
+    script = kept.read_text()
+    assert script.index(f'loadFile("{LIBRARY.resolve() / "package.mo"}")') < script.index(f'loadFile("{wrapper.resolve()}")')
+    assert 'buildModelFMU(RCData_defaults, version="2.0", fmuType="cs", fileNamePrefix="RCData")' in script
+
+
+def test_wrapper_nests_component_modifiers_and_keeps_the_experiment():
+    """The thermal system's circuit values are modifiers of its component ``refrigeration``."""
+    from hevcool.fmu_builder.defaults import wrapper_text
+
+    text = wrapper_text("ThermalSystem_R1234yf", "HEVCooling.Systems.ThermalSystemFMU_R1234yf",
+                        {"refrigeration.V_d": ("parameter", 3.3e-05), "refrigeration.m_charge_start": ("parameter", 0.77),
+                         "P_pump_nominal": ("parameter", 25.0), "constantCoefficients": ("parameter", False)},
+                        "Thermal system", {"StopTime": 1800.0, "Tolerance": 1e-06})
+    assert text == (
+        'model ThermalSystem_R1234yf_defaults "Thermal system"\n'
+        "  extends HEVCooling.Systems.ThermalSystemFMU_R1234yf(\n"
+        "    P_pump_nominal = 25.0,\n"
+        "    constantCoefficients = false,\n"
+        "    refrigeration(\n"
+        "      V_d = 3.3e-05,\n"
+        "      m_charge_start = 0.77));\n"
+        "  annotation(experiment(StopTime=1800.0, Tolerance=1e-06));\n"
+        "end ThermalSystem_R1234yf_defaults;\n")

@@ -126,8 +126,10 @@ def test_calibrated_factors_within_bounds(cabin_params, cabin_toml):
         assert prior["lower"] <= cabin_params[name] <= prior["upper"], name
 
 
-def test_modelica_defaults_equal_parameter_file(cabin_toml):
-    assert calibration.check_modelica(cabin_toml) == []
+def test_cabin_fmu_carries_the_parameter_file(project_fmus):
+    """The check of ``python -m hevcool.calibration.cabin --check``: the built Cabin FMU's defaults
+    are cabin.toml's values (the build sets them; CabinFMU.mo keeps the priors)."""
+    assert calibration.check_fmu() == []
 
 
 @pytest.mark.parametrize("name", ["cabin_hot_soak.csv", "cabin_pull_down.csv"])

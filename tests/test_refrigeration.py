@@ -60,9 +60,52 @@ def test_parameter_defaults_equal_parameter_file(fmu, toml):
     assert top_level <= set(values), sorted(top_level - set(values))
 
 
-def test_modelica_defaults_copies_and_rig_follow_the_parameter_file(toml):
-    """Top level, its generated R1234yf copy, the rating rig and the components' own defaults."""
-    assert hx.check_modelica(toml) == []
+@pytest.mark.parametrize("name", hx.FMUS)
+def test_built_fmus_carry_the_data_file_values(project_fmus, name):
+    """The build makes refrigeration.toml's values the defaults of every FMU with the circuit
+    (RefrigerationFMU, its R1234yf variant, the rating rig, both thermal systems): the check of
+    ``python -m hevcool.calibration.heat_exchangers --check``."""
+    from hevcool import fmu_builder
+    from hevcool.fmu_builder.defaults import fmu_mismatches
+
+    assert fmu_mismatches(project_fmus[name], fmu_builder.FMUS[name]) == []
+
+
+def test_rating_rig_and_thermal_system_defaults_equal_the_parameter_file(project_fmus, toml):
+    """The rig's boundaries (parameters and input starts) are [calibration.rig]; the thermal
+    system's circuit has [parameters] but its soak temperature, which ThermalSystemFMU sets."""
+    rig = _starts(project_fmus["RefrigerationRating"])
+    for name, value in toml["calibration"]["rig"].items():
+        assert float(rig[name].start) == pytest.approx(value, rel=1e-12), name
+    assert rig["T_air_evap"].causality == "input"
+    values = hx.parameter_values(toml)
+    for fmu in ("ThermalSystem", "ThermalSystem_R1234yf"):
+        variables = _starts(project_fmus[fmu])
+        charge = toml["start"]["charge_R1234yf"] if fmu.endswith("R1234yf") else values["m_charge_start"]
+        for name, value in {**values, "m_charge_start": charge}.items():
+            if name != "T_wall_start":
+                assert float(variables[f"refrigeration.{name}"].start) == pytest.approx(value, rel=1e-12), (fmu, name)
+
+
+@pytest.mark.parametrize("name, fluid", [("Refrigeration", "R134a"), ("Refrigeration_R1234yf", "R1234yf")])
+def test_soak_start_state_follows_coolprop(project_fmus, toml, name, fluid):
+    """The soak-state fits of the circuits (bindings of RefrigerationFMU, modifiers of
+    RefrigerationFMU_R1234yf) give the start state that CoolProp gives (start_parameters) over
+    the fit range of [start]: pressures and enthalpies within 0.01 %, side masses within 0.1 %."""
+    from hevcool.fmu import FMUModel
+
+    P = hx.parameter_values(toml)
+    charge = toml["start"]["charge_R1234yf"] if fluid == "R1234yf" else P["m_charge_start"]
+    names = ["p_hi_start", "h_dis_start", "h_hi_start", "h_suc_start", "M_hi_start", "M_lo_start"]
+    lo, hi = toml["start"]["fit_range"]
+    for T in np.linspace(lo, hi, 5):
+        with FMUModel(project_fmus[name], parameters={"T_wall_start": T}) as model:
+            model.initialize()
+            got = dict(zip(names, model.get(names)))
+        expected = hx.start_parameters(T, charge, P, fluid)
+        for key in names:
+            tol = 1e-3 if key.startswith("M_") else 1e-4
+            assert got[key] == pytest.approx(expected[key], rel=tol), (fluid, T, key)
 
 
 def test_inputs_and_outputs_cover_the_interface(fmu):
@@ -208,7 +251,7 @@ def test_stopped_compressor_with_both_valves_shut_equalises(fmu):
 
 
 def test_r1234yf_variant(project_fmus, fmu, toml):
-    """The copy with the other default refrigerant builds (test_fmus validates it), runs, differs."""
+    """The variant with the other refrigerant builds (test_fmus validates it), runs, differs."""
     path = project_fmus["Refrigeration_R1234yf"]
     variables = _starts(path)
     assert float(variables["m_charge_start"].start) == toml["start"]["charge_R1234yf"]

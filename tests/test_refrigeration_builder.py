@@ -57,6 +57,55 @@ package Chain "A redeclared package passed on through two component levels"
 end Chain;
 '''
 
+EXTENDS = '''within;
+package Variant "A package redeclared in an extends clause, passed on to a component"
+  partial package PartialM
+    replaceable partial function f
+      input Real x;
+      output Real y;
+    end f;
+  end PartialM;
+  package M1
+    function f
+      input Real x;
+      output Real y;
+    algorithm
+      y := 2*x;
+    end f;
+  end M1;
+  package M2
+    function f
+      input Real x;
+      output Real y;
+    algorithm
+      y := 3*x;
+    end f;
+  end M2;
+  model Inner
+    replaceable package Medium = PartialM;
+    parameter Real x = 1.5;
+    Real y;
+  equation
+    y = Medium.f(x);
+  end Inner;
+  model Base "y = 2 x"
+    replaceable package Medium = M1 constrainedby PartialM;
+    parameter Real x = 1.5 "Argument";
+    Inner c(redeclare package Medium = Medium, x = x);
+    output Real y "Result";
+  equation
+    y = c.y;
+  end Base;
+  model Top "y = 3 x with x = 2"
+    extends Base(redeclare package Medium = M2, x = 2.0);
+  end Top;
+  model TopOwn "as Top, with a declaration of its own"
+    extends Base(redeclare package Medium = M2, x = 2.0);
+    parameter Real z = 4.0 "Own parameter";
+  end TopOwn;
+end Variant;
+'''
+
 ALIAS = '''within;
 package AliasStart "The torn alias carries its own start (0), not the start of the variable it aliases"
   model Sub
@@ -96,6 +145,20 @@ def test_two_level_redeclare_chain(tmp_path):
     lib = _library(tmp_path, "Chain", CHAIN)
     flat = flatten_model(lib, "Chain.Top")
     assert any("3*m.c.x" in str(e) for e in flat.equations)
+
+
+def test_package_redeclared_by_extends_reaches_the_components(tmp_path):
+    """``extends Base(redeclare package Medium = M2)``: pymoca 0.12 alone leaves the component on
+    the base's default M1; the builder extends a copy of the base with M2 (flatten.py). The
+    other modifiers apply, the causality is inherited, and the base itself keeps M1."""
+    lib = _library(tmp_path, "Variant", EXTENDS)
+    base = flatten_model(lib, "Variant.Base")
+    assert any("2*c.x" in str(e) for e in base.equations), base.equations
+    for name, own in (("Variant.Top", {}), ("Variant.TopOwn", {"z": 4.0})):
+        top = flatten_model(lib, name)
+        assert any("3*c.x" in str(e) for e in top.equations), (name, top.equations)
+        assert {p.name: p.value for p in top.parameters if p.name in ("x", "z")} == {"x": 2.0, **own}
+        assert [(a.name, a.description) for a in top.algebraics if a.output] == [("y", "Result")]
 
 
 def test_tear_start_from_the_alias_that_declares_it(tmp_path, monkeypatch):

@@ -70,8 +70,3 @@ def test_start_state_holds_the_charge(P):
     s = hx.start_parameters(316.15, 0.85, P)
     assert s["M_hi_start"] + s["M_lo_start"] == pytest.approx(0.85, rel=1e-9)
     assert s["p_hi_start"] == pytest.approx(11.0089e5, rel=1e-4)
-
-
-def test_soak_fits_are_accurate(toml):
-    for fluid, errors in toml["start"]["fit_errors"].items():
-        assert max(errors.values()) < 1e-3, fluid

@@ -68,14 +68,15 @@ model CabinFMU "Lumped cabin of the target vehicle, top level of the cabin FMU"
   output Units.CoefficientOfHeatTransfer h_out "Outer heat transfer coefficient";
   output Units.CoefficientOfHeatTransfer h_in "Inner heat transfer coefficient";
 
-  // ---- calibrated factors (python -m hevcool.calibration.cabin, cabin.toml) --------------------
-  parameter Real k_sol_glass(unit="1") = 0.2636
-    "Shape factor of the glass, eqs. (1)-(2) (calibrated)";
-  parameter Real k_sol_wall(unit="1") = 0.2047 "Shape factor of the walls, eq. (1) (calibrated)";
-  parameter Real k_sol_int(unit="1") = 0.748
-    "Correction factor of the interior, eq. (3) (calibrated)";
-  parameter Units.Fraction f_int_up = 0.3518
-    "Share of the interior heat capacity and area in the upper interior (calibrated)";
+  // ---- calibrated factors: nominal values before calibration (the priors of cabin.toml); the
+  // calibrated values are in python/hevcool/data/cabin.toml and set by the build (the FMU's defaults)
+  parameter Real k_sol_glass(unit="1") = 0.39
+    "Shape factor of the glass, eqs. (1)-(2) (calibrated; nominal here)";
+  parameter Real k_sol_wall(unit="1") = 0.53 "Shape factor of the walls, eq. (1) (calibrated; nominal here)";
+  parameter Real k_sol_int(unit="1") = 0.8
+    "Correction factor of the interior, eq. (3) (calibrated; nominal here)";
+  parameter Units.Fraction f_int_up = 0.4
+    "Share of the interior heat capacity and area in the upper interior (calibrated; nominal here)";
 
   // ---- geometry and air --------------------------------------------------------------------------
   parameter Units.Area A_glass = 4.2 "Glass area of the shell";
@@ -99,7 +100,8 @@ model CabinFMU "Lumped cabin of the target vehicle, top level of the cabin FMU"
   parameter Units.Absorptance alpha_wall = 0.6 "Solar absorptance of the walls";
 
   // ---- interior --------------------------------------------------------------------------------------
-  parameter Units.HeatCapacity C_int = 227900.0 "Total heat capacity of the interior";
+  parameter Units.HeatCapacity C_int = 200000.0
+    "Total heat capacity of the interior (calibrated; nominal here, as the factors above)";
   parameter Units.Area A_int = 10.0 "Total surface area of the interior";
   parameter Units.Emissivity eps_int = 0.9 "Long-wave emissivity of the interior";
   parameter Units.Fraction F_glass_int = 0.5 "View factor from the glass to the upper interior";
@@ -356,9 +358,13 @@ package the refrigeration circuit uses as well.</p>
 <p>The interior heat capacity <code>C_int</code> and area <code>A_int</code> are split between
 the upper interior (share <code>f_int_up</code>) and the lower interior. The four factors
 <code>k_sol_glass</code>, <code>k_sol_wall</code>, <code>k_sol_int</code> and
-<code>f_int_up</code> are calibrated against the climatic-chamber tests of Table 2 by
-<code>python -m hevcool.calibration.cabin</code>; every default and its source is in
-<code>python/hevcool/data/cabin.toml</code>.</p>
+<code>f_int_up</code> and the interior heat capacity <code>C_int</code> are calibrated against
+the climatic-chamber tests of Table 2 by <code>python -m hevcool.calibration.cabin</code>, which
+writes them into <code>python/hevcool/data/cabin.toml</code>. That file holds every parameter
+with its source; the FMU build makes its values the FMU's defaults
+(<code>python/hevcool/fmu_builder/defaults.py</code>). The defaults here are nominal: for the five
+calibrated values the priors before calibration, for the others the data file's values at the
+time of writing.</p>
 <p><code>constantCoefficients = true</code> makes every coefficient constant, so that with
 constant inputs the model is a linear RC network (analytic validation).</p>
 </html>"));

@@ -20,11 +20,13 @@ Run ``python -m hevcool.calibration.cabin`` (from the repository root's venv). T
    prior terms ``(theta - theta_prior) / sigma`` (Tikhonov regularisation): among the sets that
    meet the targets it picks the one nearest to the estimates of the priors,
 3. rounds the unknowns, re-evaluates the targets with the rounded values, prints targets and
-   results, writes them into the TOML file and sets the same defaults in
-   ``modelica/HEVCooling/Cabin/CabinFMU.mo``.
+   results and writes them, with their provenance, into the TOML file: their only home. The FMU
+   build makes the file's values the Cabin FMU's defaults (:mod:`hevcool.fmu_builder.defaults`;
+   the file is part of the FMU's rebuild hash), so the next run rebuilds the FMU with them.
 
-``--check`` only evaluates the current values, prints the same table and compares the Modelica
-defaults with the TOML file (exit status 1 on a mismatch or a missed target).
+``--check`` only evaluates the current values, prints the same table and checks that the built
+Cabin FMU carries the TOML file's values as its defaults (exit status 1 on a mismatch or a missed
+target).
 """
 
 from __future__ import annotations
@@ -33,7 +35,6 @@ import argparse
 import datetime
 import json
 import math
-import re
 import sys
 import tomllib
 from pathlib import Path
@@ -42,7 +43,6 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[3]
 TOML_PATH = REPO / "python" / "hevcool" / "data" / "cabin.toml"
-MODELICA_PATH = REPO / "modelica" / "HEVCooling" / "Cabin" / "CabinFMU.mo"
 
 #: the calibrated unknowns and the number of decimals they are rounded to
 UNKNOWNS = {"k_sol_glass": 4, "k_sol_wall": 4, "k_sol_int": 4, "f_int_up": 4, "C_int": -2}
@@ -177,40 +177,13 @@ def dump_toml(data: dict) -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
-_PARAM_RE = r"(parameter\s+[\w.]+\s+{name}\s*(?:\([^)]*\))?\s*=\s*)([-+0-9.eE]+)"
+def check_fmu() -> list[str]:
+    """Where the Cabin FMU (built or rebuilt now) does not carry cabin.toml's values as defaults."""
+    from .. import fmu_builder
+    from ..fmu_builder.defaults import fmu_mismatches
 
-
-def modelica_defaults(text: str, names) -> dict[str, float | None]:
-    out = {}
-    for name in names:
-        m = re.search(_PARAM_RE.format(name=re.escape(name)), text)
-        out[name] = float(m.group(2)) if m else None
-    return out
-
-
-def set_modelica_defaults(text: str, values: dict[str, float]) -> str:
-    for name, value in values.items():
-        pattern = _PARAM_RE.format(name=re.escape(name))
-        if not re.search(pattern, text):
-            raise KeyError(f"parameter {name} with a literal default not found in {MODELICA_PATH}")
-        text = re.sub(pattern, lambda m: m.group(1) + repr(float(value)), text, count=1)
-    return text
-
-
-def check_modelica(toml: dict) -> list[str]:
-    """Mismatches between the numeric TOML parameters and the CabinFMU defaults."""
-    text = MODELICA_PATH.read_text(encoding="utf-8")
-    problems = []
-    numeric = {k: v["value"] for k, v in toml["parameters"].items()
-               if isinstance(v["value"], (int, float)) and not isinstance(v["value"], bool)}
-    found = modelica_defaults(text, numeric)
-    for name, value in numeric.items():
-        mo = found[name]
-        if mo is None:
-            problems.append(f"{name}: no literal default in CabinFMU.mo")
-        elif not math.isclose(mo, float(value), rel_tol=1e-9, abs_tol=0.0):
-            problems.append(f"{name}: CabinFMU.mo has {mo!r}, cabin.toml has {value!r}")
-    return problems
+    fmu = fmu_builder.build_fmu("Cabin")[0]
+    return fmu_mismatches(fmu, fmu_builder.FMUS["Cabin"])
 
 
 # --- report -------------------------------------------------------------------------------------
@@ -249,7 +222,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m hevcool.calibration.cabin",
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("--check", action="store_true",
-                        help="only evaluate the current values and compare the Modelica defaults")
+                        help="only evaluate the current values and check the Cabin FMU's defaults")
     args = parser.parse_args(argv)
     with open(TOML_PATH, "rb") as f:
         toml = tomllib.load(f)
@@ -263,11 +236,11 @@ def main(argv=None) -> int:
                 print(f"  {k:12s} = {v:.6g}")
             text, ok = report(result, toml)
             print(text)
-            problems = check_modelica(toml)
+            problems = check_fmu()
             for msg in problems:
                 print("  mismatch:", msg)
             if not problems:
-                print(f"  {MODELICA_PATH.relative_to(REPO)} defaults agree with cabin.toml")
+                print("  the Cabin FMU's defaults are the values of cabin.toml")
             return 0 if ok and not problems else 1
 
         print("Calibrating", ", ".join(UNKNOWNS), "against", TOML_PATH.relative_to(REPO))
@@ -299,15 +272,11 @@ def main(argv=None) -> int:
         **{k: round(v, 4) for k, v in result.items()},
         "targets_met": ok,
     }
-    TOML_PATH.write_text(dump_toml(toml), encoding="utf-8")
-    print("wrote", TOML_PATH.relative_to(REPO))
-    text = MODELICA_PATH.read_text(encoding="utf-8")
-    MODELICA_PATH.write_text(set_modelica_defaults(text, values), encoding="utf-8")
-    print("updated defaults in", MODELICA_PATH.relative_to(REPO), "(rebuild the FMUs: make build-fmus)")
-    problems = check_modelica(toml)
-    for msg in problems:
-        print("  mismatch:", msg)
-    return 0 if ok and not problems else 1
+    temporary = TOML_PATH.with_name(TOML_PATH.name + ".tmp")
+    temporary.write_text(dump_toml(toml), encoding="utf-8")
+    temporary.replace(TOML_PATH)
+    print("wrote", TOML_PATH.relative_to(REPO), "(the FMUs that use it are rebuilt with these defaults: make build-fmus)")
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -34,8 +34,7 @@ compressor as the fitted value itself (it lies near 4000 rpm; a 33 cm3 automotiv
 8600 rpm, so the speed dependence is the least transferable part).
 
 ``python -m hevcool.calibration.compressor`` prints the fit; ``--write`` puts the values into
-refrigeration.toml (then run ``python -m hevcool.calibration.heat_exchangers`` to carry them into
-the Modelica defaults and the generated R1234yf copy).
+refrigeration.toml, their only home (the next FMU build makes them the FMUs' defaults).
 """
 
 from __future__ import annotations
@@ -104,7 +103,7 @@ def main(argv=None) -> int:
         values = {k: v for k, v in r.items() if not k.startswith("_")}
         text = hx.TOML_PATH.read_text(encoding="utf-8")
         hx.TOML_PATH.write_text(hx.set_toml_values(text, values), encoding="utf-8")
-        print(f"written to {hx.TOML_PATH}; now run python -m hevcool.calibration.heat_exchangers")
+        print(f"written to {hx.TOML_PATH}; the FMUs that use it are rebuilt with these defaults: make build-fmus")
     return 0
 
 

@@ -12,15 +12,17 @@ Run ``python -m hevcool.calibration.heat_exchangers`` (from the repository root'
    points, and the correction factor ``k`` (eq. 12) of the chiller's refrigerant-side flow-boiling
    coefficient (Yan and Lin 1999) at its rating point. The component models used here are the steady states of the Modelica components
    (three cells, same correlations and offsets, CoolProp properties, scipy root finding);
-4. computes the soak start state (masses and enthalpies of both sides);
-5. writes the derived and calibrated values into the TOML file (``value = ...`` of the
-   parameters, ``[calibration.characterisation.*]`` and ``[calibration.result.*]``) and sets the
-   same numbers as the defaults of the Modelica models (top level, its R1234yf copy,
-   ``Validation.RatingPoints`` and the components' own defaults).
+4. writes the derived and calibrated values into the TOML file, their only home (``value = ...``
+   of the parameters, ``[calibration.characterisation.*]``, ``[calibration.result.*]`` and the
+   rating rig's boundaries ``[calibration.rig]``). The FMU build makes the file's values the
+   defaults of the refrigeration FMUs (``RefrigerationFMU``, its R1234yf variant,
+   ``Validation.RatingPoints`` and the circuit of both thermal-system FMUs;
+   :mod:`hevcool.fmu_builder.defaults`), and the file is part of their rebuild hash.
 
-``--check`` computes everything without writing, compares TOML and Modelica defaults, and (if the
-FMU ``RefrigerationRating`` is built) runs the Modelica rating rigs: each heat exchanger must deliver
-its rated capacity within 5 %. Exit status 1 on a mismatch.
+``--check`` computes everything without writing, compares it with the TOML file, checks that the
+built FMUs carry the file's values as their defaults, and runs the Modelica rating rigs (FMU
+``RefrigerationRating``): each heat exchanger must deliver its rated capacity within 5 %. Exit
+status 1 on a mismatch.
 
 ``--report`` runs the transient of the paper's Figures 9-12 through the refrigeration FMU and writes
 ``docs/figures/refrigeration_transient.png``; ``--bench`` prints the wall time of 1800 x 1 s with
@@ -42,58 +44,9 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[3]
 TOML_PATH = REPO / "python" / "hevcool" / "data" / "refrigeration.toml"
-MODELICA = REPO / "modelica" / "HEVCooling" / "Refrigeration"
-TOP_LEVEL_FILES = (
-    MODELICA / "RefrigerationFMU.mo",
-    MODELICA / "RefrigerationFMU_R1234yf.mo",
-    MODELICA / "Validation" / "RatingPoints.mo",
-)
+#: the FMUs whose defaults come from refrigeration.toml
+FMUS = ("Refrigeration", "Refrigeration_R1234yf", "RefrigerationRating", "ThermalSystem", "ThermalSystem_R1234yf")
 FIGURE_PATH = REPO / "docs" / "figures" / "refrigeration_transient.png"
-
-#: top-level parameter -> (component file, parameter of the component) whose default is kept equal
-COMPONENT_DEFAULTS = {
-    "A_air_cond": ("CondenserSubcooler", "A_air"),
-    "A_min_air_cond": ("CondenserSubcooler", "A_min_air"),
-    "D_h_air_cond": ("CondenserSubcooler", "D_h_air"),
-    "A_ref_cond": ("CondenserSubcooler", "A_ref"),
-    "A_flow_cond": ("CondenserSubcooler", "A_flow_cond"),
-    "A_flow_sub": ("CondenserSubcooler", "A_flow_sub"),
-    "D_h_ref_cond": ("CondenserSubcooler", "D_h_ref"),
-    "V_cond": ("CondenserSubcooler", "V_cond"),
-    "V_sub": ("CondenserSubcooler", "V_sub"),
-    "V_rec": ("CondenserSubcooler", "V_rec"),
-    "C_wall_cond": ("CondenserSubcooler", "C_wall"),
-    "f_sub": ("CondenserSubcooler", "f_sub"),
-    "C1_air_cond": ("CondenserSubcooler", "C1_air"),
-    "C2_air_cond": ("CondenserSubcooler", "C2_air"),
-    "A_face_cond": ("CondenserAirFlow", "A_face"),
-    "A_air_evap": ("Evaporator", "A_air"),
-    "A_min_air_evap": ("Evaporator", "A_min_air"),
-    "D_h_air_evap": ("Evaporator", "D_h_air"),
-    "A_ref_evap": ("Evaporator", "A_ref"),
-    "A_flow_evap": ("Evaporator", "A_flow_ref"),
-    "D_h_ref_evap": ("Evaporator", "D_h_ref"),
-    "V_evap": ("Evaporator", "V"),
-    "C_wall_evap": ("Evaporator", "C_wall"),
-    "C1_air_evap": ("Evaporator", "C1_air"),
-    "C2_air_evap": ("Evaporator", "C2_air"),
-    "A_chil": ("Chiller", "A"),
-    "A_flow_ref_chil": ("Chiller", "A_flow_ref"),
-    "D_h_ref_chil": ("Chiller", "D_h_ref"),
-    "A_flow_clnt_chil": ("Chiller", "A_flow_clnt"),
-    "D_h_clnt_chil": ("Chiller", "D_h_clnt"),
-    "V_chil": ("Chiller", "V"),
-    "C_wall_chil": ("Chiller", "C_wall"),
-    "k_ref_chil": ("Chiller", "k_ref"),
-    "A_hot_ihx": ("InternalHeatExchanger", "A_hot"),
-    "A_flow_hot_ihx": ("InternalHeatExchanger", "A_flow_hot"),
-    "D_h_hot_ihx": ("InternalHeatExchanger", "D_h_hot"),
-    "A_cold_ihx": ("InternalHeatExchanger", "A_cold"),
-    "A_flow_cold_ihx": ("InternalHeatExchanger", "A_flow_cold"),
-    "D_h_cold_ihx": ("InternalHeatExchanger", "D_h_cold"),
-    "V_liquid_line": ("InternalHeatExchanger", "V_hot"),
-    "V_suction_line": ("InternalHeatExchanger", "V_cold"),
-}
 
 RHO_AL = 2700.0  # kg/m3, aluminium
 CP_AL = 900.0  # J/(kg K)
@@ -698,60 +651,6 @@ def start_parameters(T_soak: float, charge: float, P: dict | None = None, fluid:
                 h_suc_start=h_v, T_wall_start=T_soak)
 
 
-SOAK_FITS = (  # name in Modelica, CoolProp output, quality, log?, unit, description
-    ("p_soak", "P", 0, True, "Units.AbsolutePressure", "Saturation pressure at the soak temperature"),
-    ("rho_l_soak", "D", 0, False, "Units.Density", "Saturated liquid density at the soak temperature"),
-    ("rho_v_soak", "D", 1, True, "Units.Density", "Saturated vapour density at the soak temperature"),
-    ("h_l_soak", "H", 0, False, "Units.SpecificEnthalpy", "Saturated liquid enthalpy at the soak temperature"),
-    ("h_v_soak", "H", 1, False, "Units.SpecificEnthalpy", "Saturated vapour enthalpy at the soak temperature"),
-)
-SOAK_DEGREE = 5
-SOAK_MARK_BEGIN = "  // >>> soak-state fits (generated by python -m hevcool.calibration.heat_exchangers; do not edit)"
-SOAK_MARK_END = "  // <<< soak-state fits"
-
-
-def soak_fits(fluid: str, T_range=None) -> dict[str, tuple[list[float], float]]:
-    """Polynomial fits in t = (T - 273.15)/50 of the saturation properties; coefficients (highest power
-    first) and the largest relative error over the range ([start] fit_range of the TOML file)."""
-    import CoolProp.CoolProp as CP
-
-    T_range = T_range or load_toml()["start"]["fit_range"]
-    T = np.linspace(T_range[0], T_range[1], 81)
-    t = (T - 273.15) / 50.0
-    out = {}
-    for name, key, q, log, _, _ in SOAK_FITS:
-        y = np.array([CP.PropsSI(key, "T", x, "Q", q, fluid) for x in T])
-        c = np.polyfit(t, np.log(y) if log else y, SOAK_DEGREE)
-        fit = np.polyval(c, t)
-        fit = np.exp(fit) if log else fit
-        out[name] = ([float(f"{v:.10g}") for v in c], float(np.max(np.abs(fit / y - 1))))
-    return out
-
-
-def soak_block(fluid: str) -> str:
-    """The Modelica parameter lines of the soak-state fits of one refrigerant."""
-    lines = [SOAK_MARK_BEGIN]
-    for (name, _, _, log, typ, descr), (c, err) in zip(SOAK_FITS, soak_fits(fluid).values()):
-        def num(v):
-            return f"({v!r})" if v < 0 else repr(v)
-
-        horner = num(c[0])
-        for coef in c[1:]:
-            horner = f"({horner})*t_soak + {num(coef)}"
-        expr = f"exp({horner})" if log else horner
-        lines.append(f"  parameter {typ} {name} = {expr}")
-        lines.append(f'    "{descr} ({fluid}, fit to CoolProp within {100 * err:.2g} %)";')
-    lines.insert(1, '  parameter Real t_soak(unit="1") = (T_wall_start - 273.15)/50\n'
-                    '    "Scaled soak temperature of the fits, (T - 273.15 K)/50 K";')
-    lines.append(SOAK_MARK_END)
-    return "\n".join(lines)
-
-
-def set_soak_block(text: str, fluid: str) -> str:
-    i, j = text.index(SOAK_MARK_BEGIN), text.index(SOAK_MARK_END)
-    return text[:i] + soak_block(fluid) + text[j + len(SOAK_MARK_END):]
-
-
 # --- files ---------------------------------------------------------------------------------------------
 
 
@@ -778,8 +677,6 @@ def compute(toml: dict, verbose=True) -> tuple[dict, dict]:
     values["A_chil"] = r["A"]
     values.update({k: P[k] for k in ("C1_air_evap", "C2_air_evap", "C1_air_cond", "C2_air_cond")})
     record["rating_parameters"], record["rating_inputs"] = rating_modelica_values(toml, P, ref)
-    record["soak_fit_errors"] = {fluid: {k: e for k, (_, e) in soak_fits(fluid).items()}
-                                 for fluid in ("R134a", "R1234yf")}
     return values, record
 
 
@@ -827,124 +724,24 @@ def set_toml_record(text: str, record: dict) -> str:
               f"alpha_coolant = {_fmt(_round(r['alpha_clnt']))}", ""]
     lines += ["[calibration.rig]", "# boundaries of Validation.RatingPoints (parameters and input start values)"]
     lines += [f"{k} = {_fmt(v)}" for k, v in {**record["rating_parameters"], **record["rating_inputs"]}.items()]
-    for fluid, errs in record["soak_fit_errors"].items():
-        lines += ["", f"[start.fit_errors.{fluid}]", "# largest relative error of the soak-state fits over fit_range"]
-        lines += [f"{k} = {_fmt(float(f'{v:.3g}'))}" for k, v in errs.items()]
     return text + "\n".join(lines) + "\n"
 
 
-_PARAM_RE = r"(parameter\s+[\w.]+\s+{name}\s*(?:\((?:[^()\"]|\"[^\"]*\")*\))?\s*=\s*)([-+0-9.eE]+)"
-
-
-def modelica_default(text: str, name: str) -> float | None:
-    m = re.search(_PARAM_RE.format(name=re.escape(name)), text)
-    return float(m.group(2)) if m else None
-
-
-def set_modelica_defaults(text: str, values: dict[str, float], path: Path) -> str:
-    for name, value in values.items():
-        pattern = _PARAM_RE.format(name=re.escape(name))
-        if re.search(pattern, text):
-            text = re.sub(pattern, lambda m: m.group(1) + _fmt(value), text, count=1)
-    return text
-
-
-_INPUT_RE = r"(input\s+[\w.]+\s+{name}\s*\(\s*start\s*=\s*)([-+0-9.eE]+)"
-
-
-def set_input_starts(text: str, values: dict[str, float]) -> str:
-    for name, value in values.items():
-        pattern = _INPUT_RE.format(name=re.escape(name))
-        if not re.search(pattern, text):
-            raise KeyError(f"input {name} with a literal start not found")
-        text = re.sub(pattern, lambda m: m.group(1) + _fmt(value), text, count=1)
-    return text
-
-
-def input_start(text: str, name: str) -> float | None:
-    m = re.search(_INPUT_RE.format(name=re.escape(name)), text)
-    return float(m.group(2)) if m else None
-
-
-def r1234yf_copy(text: str, charge: float) -> str:
-    """RefrigerationFMU_R1234yf.mo from RefrigerationFMU.mo: other default medium, its soak fits, charge."""
-    head = 'model RefrigerationFMU "Refrigeration circuit of the target vehicle (R134a), top level of the refrigeration FMU"'
-    if head not in text or "replaceable package Medium = HEVCooling.Media.R134a" not in text:
-        raise ValueError("RefrigerationFMU.mo does not have the expected header or medium binding")
-    out = text.replace(head, 'model RefrigerationFMU_R1234yf "Refrigeration circuit of the target vehicle with R1234yf (copy of RefrigerationFMU)"')
-    out = out.replace("replaceable package Medium = HEVCooling.Media.R134a",
-                      "replaceable package Medium = HEVCooling.Media.R1234yf")
-    out = out.replace("end RefrigerationFMU;", "end RefrigerationFMU_R1234yf;")
-    out = out.replace("<p>Vapour-compression circuit of the target vehicle", "<p><b>Generated copy of "
-                      "RefrigerationFMU</b> (python -m hevcool.calibration.heat_exchangers) with R1234yf "
-                      "as the default refrigerant and its own soak start state; do not edit.</p>\n"
-                      "<p>Vapour-compression circuit of the target vehicle")
-    out = set_soak_block(out, "R1234yf")
-    return set_modelica_defaults(out, {"m_charge_start": charge}, MODELICA / "RefrigerationFMU_R1234yf.mo")
-
-
 def write(values: dict, record: dict) -> None:
-    text = TOML_PATH.read_text(encoding="utf-8")
-    TOML_PATH.write_text(set_toml_record(set_toml_values(text, values), record), encoding="utf-8")
-    all_values = parameter_values(load_toml())
-    for path in TOP_LEVEL_FILES:
-        if path.exists() or path.name == "RefrigerationFMU_R1234yf.mo":
-            if path.name == "RefrigerationFMU_R1234yf.mo":
-                base = (MODELICA / "RefrigerationFMU.mo").read_text(encoding="utf-8")
-                path.write_text(r1234yf_copy(base, load_toml()["start"]["charge_R1234yf"]), encoding="utf-8")
-                continue
-            out = set_modelica_defaults(path.read_text(encoding="utf-8"), all_values, path)
-            if path.name == "RefrigerationFMU.mo":
-                out = set_soak_block(out, "R134a")
-            if path.name == "RatingPoints.mo":
-                out = set_modelica_defaults(out, record["rating_parameters"], path)
-                out = set_input_starts(out, record["rating_inputs"])
-            path.write_text(out, encoding="utf-8")
-    by_file: dict[str, dict] = {}
-    for top, (component, name) in COMPONENT_DEFAULTS.items():
-        by_file.setdefault(component, {})[name] = all_values[top]
-    for component, vals in by_file.items():
-        path = MODELICA / "Components" / f"{component}.mo"
-        path.write_text(set_modelica_defaults(path.read_text(encoding="utf-8"), vals, path), encoding="utf-8")
+    """The derived and calibrated values and the calibration record into the TOML file (atomically)."""
+    text = set_toml_record(set_toml_values(TOML_PATH.read_text(encoding="utf-8"), values), record)
+    temporary = TOML_PATH.with_name(TOML_PATH.name + ".tmp")
+    temporary.write_text(text, encoding="utf-8")
+    temporary.replace(TOML_PATH)
 
 
-def check_modelica(toml: dict) -> list[str]:
-    """Mismatches between the TOML parameters and the Modelica defaults."""
-    values = parameter_values(toml)
-    problems = []
-    base = (MODELICA / "RefrigerationFMU.mo").read_text(encoding="utf-8")
-    yf = MODELICA / "RefrigerationFMU_R1234yf.mo"
-    if set_soak_block(base, "R134a") != base:
-        problems.append("RefrigerationFMU.mo: the soak-state fits are not the generated ones")
-    if not yf.exists() or yf.read_text(encoding="utf-8") != r1234yf_copy(base, toml["start"]["charge_R1234yf"]):
-        problems.append("RefrigerationFMU_R1234yf.mo is not the generated copy of RefrigerationFMU.mo")
-    rig = toml["calibration"].get("rig", {})
-    rig_text = (MODELICA / "Validation" / "RatingPoints.mo").read_text(encoding="utf-8")
-    for name, v in rig.items():
-        mo = modelica_default(rig_text, name)
-        mo = input_start(rig_text, name) if mo is None else mo
-        if mo is None or not math.isclose(mo, v, rel_tol=1e-9):
-            problems.append(f"RatingPoints {name}: {mo!r}, refrigeration.toml [calibration.rig] {v!r}")
-    for path in TOP_LEVEL_FILES:
-        if path.name == "RefrigerationFMU_R1234yf.mo":
-            continue
-        if not path.exists():
-            problems.append(f"{path.name} is missing")
-            continue
-        text = path.read_text(encoding="utf-8")
-        for name, v in values.items():
-            mo = modelica_default(text, name)
-            if mo is None:
-                if path.name.startswith("RefrigerationFMU"):
-                    problems.append(f"{name}: no literal default in {path.name}")
-            elif not math.isclose(mo, v, rel_tol=1e-9, abs_tol=0.0):
-                problems.append(f"{name}: {path.name} has {mo!r}, refrigeration.toml has {v!r}")
-    for top, (component, name) in COMPONENT_DEFAULTS.items():
-        text = (MODELICA / "Components" / f"{component}.mo").read_text(encoding="utf-8")
-        mo = modelica_default(text, name)
-        if mo is None or not math.isclose(mo, values[top], rel_tol=1e-9):
-            problems.append(f"{component}.{name}: {mo!r}, refrigeration.toml {top} = {values[top]!r}")
-    return problems
+def check_fmus() -> list[str]:
+    """Where the refrigeration FMUs (built or rebuilt now) do not carry the TOML file's values as
+    their defaults."""
+    from hevcool import fmu_builder
+    from hevcool.fmu_builder.defaults import fmu_mismatches
+
+    return [problem for name in FMUS for problem in fmu_mismatches(_fmu(name), fmu_builder.FMUS[name])]
 
 
 # --- Modelica rating rigs, transient and benchmark -----------------------------------------------------
@@ -1103,7 +900,8 @@ def main(argv=None) -> int:
     values, record = compute(toml, verbose=True)
     if not args.check:
         write(values, record)
-        print(f"wrote {TOML_PATH.relative_to(REPO)} and the Modelica defaults")
+        print(f"wrote {TOML_PATH.relative_to(REPO)} (the FMUs that use it are rebuilt with these defaults: "
+              f"make build-fmus)")
         return 0
     ok = True
     current = parameter_values(toml)
@@ -1111,7 +909,7 @@ def main(argv=None) -> int:
         if not math.isclose(current[k], v, rel_tol=1e-6):
             print(f"MISMATCH {k}: toml {current[k]!r}, computed {v!r}")
             ok = False
-    for problem in check_modelica(toml):
+    for problem in check_fmus():
         print("MISMATCH", problem)
         ok = False
     try:

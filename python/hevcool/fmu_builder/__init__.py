@@ -2,9 +2,12 @@
 
 Default path: pymoca (flattening) -> CasADi (symbolic DAE, tearing, C code) -> the project's FMI
 runtime (``fmu_runtime.c``) -> gcc, statically linked with CVODE. With ``tool="omc"`` the same
-sources go through OpenModelica (see :mod:`hevcool.fmu_builder.omc`).
+sources go through OpenModelica (see :mod:`hevcool.fmu_builder.omc`). On both paths the
+calibrated and derived values of the data files become the FMU's parameter defaults
+(:mod:`hevcool.fmu_builder.defaults`).
 
-Builds are incremental: a hash of the model's Modelica sources, the builder and the tool is kept
+Builds are incremental: a hash of the model's Modelica sources, its data-file values, the builder
+and the tool is kept
 beside each FMU (``NAME.fmu.sha256``; for the pymoca path it is also the FMU's GUID) with the hash
 of the FMU file itself, and an FMU whose sources and file both match is not rebuilt: a truncated,
 damaged or edited FMU is rebuilt.
@@ -39,10 +42,11 @@ MODEL_EXCHANGE_TESTED = frozenset({"Cabin"})
 
 
 def source_guid(model_name: str, library: Path, tool: str = "pymoca") -> str:
-    """A GUID that changes whenever the model's sources or the builder change."""
+    """A GUID that changes whenever the model's sources, its data-file values or the builder change."""
+    from .defaults import hash_text
     from .flatten import library_sources
 
-    digest = hashlib.sha256(f"{tool}\n{model_name}\n".encode())
+    digest = hashlib.sha256(f"{tool}\n{model_name}\n{hash_text(model_name)}\n".encode())
     for path in library_sources(library):
         digest.update(str(path.relative_to(library)).encode())
         digest.update(path.read_bytes())
@@ -104,22 +108,42 @@ def build_fmu(name: str, out_dir: Path | None = None, library: Path | None = Non
     except OSError as exc:
         raise BuildError(f"the FMU folder {out_dir} cannot be made ({exc.strerror}); set HEVCOOL_FMU_DIR "
                          f"to a writable folder or run `make build-fmus`") from exc
+    if tool not in ("pymoca", "omc"):
+        raise ValueError(f"unknown build tool {tool!r} (pymoca or omc)")
     _stamp(fmu).unlink(missing_ok=True)
-    if tool == "omc":
-        from .omc import build_with_omc
+    from . import defaults
+    from .flatten import class_interface
 
-        build_with_omc(FMUS[name], name, library, fmu, driver=omc_driver)
-    elif tool == "pymoca":
+    description, experiment, declarations = class_interface(library, FMUS[name])
+    values = defaults.resolve(FMUS[name], declarations)
+    if tool == "omc":
+        _build_omc(name, library, fmu, values, description, experiment, omc_driver)
+    else:
         from .causalize import causalize
         from .codegen import write_fmu
         from .flatten import flatten_model
 
-        write_fmu(causalize(flatten_model(library, FMUS[name])), name, guid, fmu,
-                  model_exchange=True if name in MODEL_EXCHANGE_TESTED else None)
-    else:
-        raise ValueError(f"unknown build tool {tool!r} (pymoca or omc)")
+        flat = flatten_model(library, FMUS[name])
+        defaults.apply_to_flat(flat, values)
+        write_fmu(causalize(flat), name, guid, fmu, model_exchange=True if name in MODEL_EXCHANGE_TESTED else None)
     _stamp(fmu).write_text(f"{guid}\n{_file_hash(fmu)}\n")
     return fmu, True
+
+
+def _build_omc(name, library, fmu, values, description, experiment, driver) -> None:
+    """omc builds the model itself, or, if data files give it defaults, a wrapper class that
+    extends it with them (``NAME.defaults.mo`` beside the FMU; the sources stay untouched)."""
+    from . import defaults
+    from .omc import build_with_omc
+
+    if not values:
+        build_with_omc(FMUS[name], name, library, fmu, driver=driver)
+        return
+    wrapper = fmu.with_name(f"{name}.defaults.mo")
+    temporary = wrapper.with_name(wrapper.name + ".tmp")
+    temporary.write_text(defaults.wrapper_text(name, FMUS[name], values, description, experiment), encoding="utf-8")
+    temporary.replace(wrapper)
+    build_with_omc(defaults.wrapper_class_name(name), name, library, fmu, driver=driver, extra_files=(wrapper,))
 
 
 def build_all(names=None, **kwargs) -> list[tuple[Path, bool]]:

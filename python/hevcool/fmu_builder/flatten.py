@@ -5,6 +5,10 @@ pymoca 0.12 parses and flattens the library. Its gaps are handled here and in
 
 * ``noEvent(e)`` and ``smooth(n, e)`` are not built in; they are removed textually (every ``if``
   already acts like ``noEvent`` in the generated code, which has no events).
+* a package redeclared in an ``extends`` clause (``extends RefrigerationFMU(redeclare package
+  Medium = HEVCooling.Media.R1234yf)``) reaches the base class's own equations but not its chained
+  ``redeclare package Medium = Medium`` of the components; the clause is made to extend a copy of
+  the base class whose package default is the redeclared package (in the parsed tree, per build).
 * declarations with a derived type (``input Units.Temperature T``) at the top level of the model
   and in functions lose their ``input``/``output`` prefix and description in flattening; both
   are restored from the AST, and so are the descriptions of the components' declarations
@@ -22,7 +26,7 @@ import casadi as ca
 
 from . import pymoca_patches
 
-__all__ = ["FlatModel", "FlatVariable", "flatten_model", "library_sources", "preprocess"]
+__all__ = ["FlatModel", "FlatVariable", "class_interface", "flatten_model", "library_sources", "preprocess"]
 
 
 @dataclasses.dataclass
@@ -96,7 +100,108 @@ def _parse_library(library: Path):
             tree.extend(parsed)
     if tree is None:
         raise FileNotFoundError(f"no .mo files under {library}")
+    _extend_copies_for_package_redeclarations(tree)
     return tree
+
+
+def _classes(node):
+    for child in list(node.classes.values()):
+        yield child
+        yield from _classes(child)
+
+
+def _lookup(tree, scope, name: tuple[str, ...]):
+    """The class ``name`` seen from class ``scope``: looked up from its enclosing package outwards."""
+    package = scope.full_reference().to_tuple()[:-1]
+    for depth in range(len(package), -1, -1):
+        try:
+            return _find_class(tree, ".".join(package[:depth] + tuple(name)))
+        except KeyError:
+            continue
+    raise KeyError(f"class {'.'.join(name)!r} (used in {scope.full_name}) not found in the Modelica library")
+
+
+def _rescope(node, copies: dict, seen=None) -> None:
+    """Point the ``parent`` and ``scope`` references inside a copied class at the copies
+    (pymoca's deepcopy keeps them on the originals): ``copies`` maps id(original) -> copy."""
+    from pymoca import ast
+
+    seen = set() if seen is None else seen
+    if id(node) in seen:
+        return
+    seen.add(id(node))
+    stack = list(vars(node).items())
+    while stack:
+        key, value = stack.pop()
+        if key in ("parent", "scope"):
+            if id(value) in copies:
+                setattr(node, key, copies[id(value)])
+        elif isinstance(value, ast.Node):
+            _rescope(value, copies, seen)
+        elif isinstance(value, dict):
+            stack += [(None, v) for v in value.values()]
+        elif isinstance(value, (list, tuple)):
+            stack += [(None, v) for v in value]
+
+
+def _extend_copies_for_package_redeclarations(tree) -> None:
+    """Give each ``extends Base(redeclare package P = Q, ...)`` a copy of ``Base`` whose ``P`` is
+    ``Q`` (pymoca 0.12 passes such a redeclaration on to ``Base``'s own uses of ``P`` only, not
+    to its components' ``redeclare package Medium = Medium``). A short class that only extends
+    (``RefrigerationFMU_R1234yf``) becomes that copy, its value modifiers the copy's bindings:
+    pymoca takes minutes for an inherited class with many component modifiers and seconds for the
+    same class flattened directly. Otherwise the clause extends the copy, other modifiers kept."""
+    import copy
+
+    from pymoca import ast
+
+    for cls in list(_classes(tree)):
+        for clause in cls.extends:
+            arguments = clause.class_modification.arguments
+            packages = [a for a in arguments if getattr(a, "redeclare", False)
+                        and isinstance(a.value, ast.ShortClassDefinition) and a.value.type == "package"]
+            if not packages:
+                continue
+            base = _lookup(tree, cls, clause.component.to_tuple())
+            variant = copy.deepcopy(base)
+            _rescope(variant, {id(old): new for old, new in zip([base, *_classes(base)],
+                                                                [variant, *_classes(variant)])})
+            for argument in packages:
+                package = variant.classes.get(argument.value.name)
+                if package is None or not package.extends:
+                    raise KeyError(f"{cls.full_name}: {base.full_name} has no replaceable package "
+                                   f"{argument.value.name} to redeclare")
+                target = _lookup(tree, cls, argument.value.component.to_tuple())
+                package.extends[0].component = target.full_reference()
+                arguments.remove(argument)
+            only_extends = len(cls.extends) == 1 and not cls.symbols and not cls.classes and cls.parent is base.parent
+            if only_extends and _bind_in_copy(variant, arguments):
+                variant.name, variant.comment, variant.annotation = cls.name, cls.comment, cls.annotation
+                cls.parent.add_class(variant)
+                break
+            variant.name = f"{base.name}__{cls.name}"
+            base.parent.add_class(variant)
+            clause.component = variant.full_reference()
+
+
+def _bind_in_copy(variant, arguments) -> bool:
+    """Move the value modifiers ``p = expr`` of ``arguments`` into the bindings of the copy's
+    declarations of ``p`` (for a class that declares nothing and sits in the base's package the
+    expressions mean the same there); True if no argument is left."""
+    from pymoca import ast
+
+    for argument in list(arguments):
+        value = argument.value
+        if (isinstance(value, ast.ElementModification) and not value.component.child
+                and len(value.modifications) == 1 and not isinstance(value.modifications[0], ast.ClassModification)
+                and value.component.name in variant.symbols):
+            binding = variant.symbols[value.component.name].class_modification.arguments
+            for declared in binding:  # the parser keeps a declaration's binding as its "value" modifier
+                if isinstance(declared.value, ast.ElementModification) and declared.value.component.name == "value":
+                    declared.value.modifications = list(value.modifications)
+                    arguments.remove(argument)
+                    break
+    return not arguments
 
 
 def _find_class(tree, dotted: str):
@@ -240,6 +345,15 @@ def _generate_casadi(tree, model_name: str):
     ast_class = _find_class(tree, model_name)
     comments.update(_component_descriptions(ast_class, [n for n in flat_class.symbols if n not in comments], tree))
     return model, comments, description, _experiment(ast_class)
+
+
+def class_interface(library: Path, model_name: str) -> tuple[str, dict[str, float], dict[str, frozenset[str]]]:
+    """Description, ``experiment`` annotation and top-level declarations (name -> prefixes such
+    as ``input``, inherited ones included) of ``model_name``, from the parsed library."""
+    tree = _parse_library(Path(library))
+    ast_class = _find_class(tree, model_name)
+    declarations = {name: frozenset(symbol.prefixes) for name, symbol in _declared_symbols(tree, ast_class).items()}
+    return ast_class.comment or "", _experiment(ast_class), declarations
 
 
 def _as_float(value):

@@ -49,12 +49,14 @@ def omc_version() -> str:
     return run.stdout.strip() or run.stderr.strip()
 
 
-def mos_statements(model_name: str, identifier: str, library: Path) -> list[str]:
-    """The scripting statements of one build; each result is printed after a marker line."""
+def mos_statements(model_name: str, identifier: str, library: Path, extra_files=()) -> list[str]:
+    """The scripting statements of one build; each result is printed after a marker line.
+    ``extra_files``: further ``.mo`` files loaded after the library (the build's wrapper class)."""
     package = (Path(library) / "package.mo").resolve()
     return [
         f'setCommandLineOptions("{OMC_FLAGS}")',
         f'loadFile("{package.as_posix()}")',
+        *(f'loadFile("{Path(f).resolve().as_posix()}")' for f in extra_files),
         f'buildModelFMU({model_name}, version="2.0", fmuType="cs", fileNamePrefix="{identifier}")',
     ]
 
@@ -115,13 +117,14 @@ def _results(log: str) -> dict[str, str]:
 
 
 def build_with_omc(model_name: str, identifier: str, library: Path, fmu_path: Path,
-                   driver: str = "script") -> Path:
-    """Build ``model_name`` into ``fmu_path``; raises :class:`OMCError` naming omc's own error."""
+                   driver: str = "script", extra_files=()) -> Path:
+    """Build ``model_name`` into ``fmu_path``; raises :class:`OMCError` naming omc's own error.
+    ``extra_files``: ``.mo`` files loaded after the library (see :func:`mos_statements`)."""
     omc_version()  # a clear error if omc is missing
     run = {"script": _run_script, "ompython": _run_ompython}[driver]
     log_path = fmu_path.with_name(fmu_path.name.removesuffix(".fmu") + ".omc.log")
     with tempfile.TemporaryDirectory(prefix=f"hevcool-omc-{identifier}-") as tmp:
-        log = run(mos_statements(model_name, identifier, library), Path(tmp), log_path)
+        log = run(mos_statements(model_name, identifier, library, extra_files), Path(tmp), log_path)
         results = _results(log)
         loaded = results.get("loadFile")
         if loaded is not None and not loaded.lstrip().startswith("true"):

@@ -4,7 +4,8 @@ model Chiller "Refrigerant-coolant plate heat exchanger of the battery loop (Tab
   replaceable package Medium = HEVCooling.Media.PartialRefrigerant "Refrigerant";
   extends HEVCooling.Refrigeration.Interfaces.PartialSideVolume;
 
-  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.chiller]) ----------------
+  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.chiller]); nominal defaults: the circuit
+  // (RefrigerationFMU) sets every one, and the build gives it the values of refrigeration.toml
   parameter Units.Area A = 0.195307 "Heat transfer area of the plates (each side)";
   parameter Units.Area A_flow_ref = 0.000946 "Refrigerant flow cross-section (all channels)";
   parameter Units.Length D_h_ref = 0.0034188 "Hydraulic diameter of the refrigerant channels";

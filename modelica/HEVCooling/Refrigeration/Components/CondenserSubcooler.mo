@@ -4,7 +4,8 @@ model CondenserSubcooler "Air-cooled integrated condenser-subcooler with receive
   replaceable package Medium = HEVCooling.Media.PartialRefrigerant "Refrigerant";
   extends HEVCooling.Refrigeration.Interfaces.PartialSideVolume;
 
-  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.condenser]) -------------
+  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.condenser]); nominal defaults: the circuit
+  // (RefrigerationFMU) sets every one, and the build gives it the values of refrigeration.toml
   parameter Units.Area A_air = 7.99423 "Air-side heat transfer area (fins and tubes), whole core";
   parameter Units.Area A_min_air = 0.248775 "Minimum free-flow area of the air passages";
   parameter Units.Length D_h_air = 0.00199164 "Hydraulic diameter of the air passages";

@@ -4,7 +4,8 @@ model Evaporator "Evaporator with moist-air air side (Table 1: 235 x 293 x 50 mm
   replaceable package Medium = HEVCooling.Media.PartialRefrigerant "Refrigerant";
   extends HEVCooling.Refrigeration.Interfaces.PartialSideVolume;
 
-  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.evaporator]) -------------
+  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.evaporator]); nominal defaults: the circuit
+  // (RefrigerationFMU) sets every one, and the build gives it the values of refrigeration.toml
   parameter Units.Area A_air = 4.7759 "Air-side heat transfer area (fins and tubes)";
   parameter Units.Area A_min_air = 0.0511494 "Minimum free-flow area of the air passages";
   parameter Units.Length D_h_air = 0.00214198 "Hydraulic diameter of the air passages";

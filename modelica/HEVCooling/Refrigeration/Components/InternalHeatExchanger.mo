@@ -3,7 +3,8 @@ model InternalHeatExchanger "Internal heat exchanger (IHX) between liquid line a
   import HEVCooling.Units;
   replaceable package Medium = HEVCooling.Media.PartialRefrigerant "Refrigerant";
 
-  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.ihx]) -------------------
+  // ---- geometry (docs/refrigeration.md, refrigeration.toml [geometry.ihx]); nominal defaults: the circuit
+  // (RefrigerationFMU) sets every one, and the build gives it the values of refrigeration.toml
   parameter Units.Area A_hot = 0.072 "Heat transfer area, high-pressure (liquid) side";
   parameter Units.Area A_flow_hot = 6e-05 "Flow cross-section, high-pressure side";
   parameter Units.Length D_h_hot = 0.002 "Hydraulic diameter, high-pressure side";

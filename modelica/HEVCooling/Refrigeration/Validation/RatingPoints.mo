@@ -4,7 +4,8 @@ model RatingPoints "Condenser, evaporator and chiller at their rating conditions
   replaceable package Medium = HEVCooling.Media.R134a
     constrainedby HEVCooling.Media.PartialRefrigerant "Refrigerant";
 
-  // ---- inputs: air and coolant sides (defaults: the rating conditions) ----------------------
+  // ---- inputs: air and coolant sides (defaults: the rating conditions, nominal here; the build
+  // sets refrigeration.toml [calibration.rig]) ---------------------------------------------------
   input Units.MassFlowRate m_flow_air_evap(start=0.2) "Evaporator rig: air mass flow rate";
   input Units.Temperature T_air_evap(start=313.15) "Evaporator rig: air inlet temperature";
   input Units.HumidityRatio X_air_evap(start=0.0186763) "Evaporator rig: air inlet humidity ratio";
@@ -25,7 +26,8 @@ model RatingPoints "Condenser, evaporator and chiller at their rating conditions
   output Units.Temperature T_air_off_evap "Evaporator air-off temperature";
   output Units.Temperature T_clnt_out "Chiller coolant outlet temperature";
 
-  // ---- refrigerant boundaries (refrigeration.toml [calibration.rating]) -----------------------
+  // ---- refrigerant boundaries (refrigeration.toml [calibration.rating]; nominal here, the build
+  // sets the values of [calibration.rig]) ----------------------------------------------------------
   parameter Units.AbsolutePressure p_evap_rating = 350000.0 "Evaporating pressure of the evaporator rig";
   parameter Units.AbsolutePressure p_in_evap_rating = 1600000.0 "Pressure before TXV1";
   parameter Units.SpecificEnthalpy h_in_evap_rating = 271506.0 "Enthalpy before TXV1 (16 bar, 50 C)";
@@ -36,7 +38,8 @@ model RatingPoints "Condenser, evaporator and chiller at their rating conditions
   parameter Units.AbsolutePressure p_in_chil_rating = 1600000.0 "Pressure before TXV2";
   parameter Units.SpecificEnthalpy h_in_chil_rating = 271506.0 "Enthalpy before TXV2 (16 bar, 50 C)";
 
-  // ---- component parameters (as RefrigerationFMU) ----------------------------------------------
+  // ---- component parameters (as RefrigerationFMU; nominal here, the build sets the values of
+  // refrigeration.toml [parameters]) -------------------------------------------------------------
   parameter Units.Area A_air_cond = 7.99423 "Condenser: air-side area";
   parameter Units.Area A_min_air_cond = 0.248775 "Condenser: minimum free-flow area, air";
   parameter Units.Length D_h_air_cond = 0.00199164 "Condenser: hydraulic diameter, air";
@@ -155,7 +158,9 @@ subcooling; air 35 C at 4.5 m/s face velocity (inputs);</li>
 </ul>
 <p>Every outlet flow goes to a pressure sink (the cell mass balances give it). Parameters are
 those of <a href=\"modelica://HEVCooling.Refrigeration.RefrigerationFMU\">RefrigerationFMU</a>
-(same names; the calibration command keeps them equal). Target: the rated capacities of
+(same names); their home is <code>refrigeration.toml</code>, as is that of the rig's boundaries
+(<code>[calibration.rig]</code>, written by <code>python -m hevcool.calibration.heat_exchangers</code>),
+and the FMU build makes the file's values the FMU's defaults. Target: the rated capacities of
 Table 1 (9, 19, 3 kW) within 5 %.</p>
 </html>"));
 end RatingPoints;
