@@ -71,12 +71,12 @@ model CabinFMU "Lumped cabin of the target vehicle, top level of the cabin FMU"
   // ---- calibrated factors: nominal values before calibration (the priors of cabin.toml); the
   // calibrated values are in python/hevcool/data/cabin.toml and set by the build (the FMU's defaults)
   parameter Real k_sol_glass(unit="1") = 0.39
-    "Shape factor of the glass, eqs. (1)-(2) (calibrated; nominal here)";
-  parameter Real k_sol_wall(unit="1") = 0.53 "Shape factor of the walls, eq. (1) (calibrated; nominal here)";
+    "Shape factor of the glass, eqs. (1)-(2) (calibrated, cabin.toml)";
+  parameter Real k_sol_wall(unit="1") = 0.53 "Shape factor of the walls, eq. (1) (calibrated, cabin.toml)";
   parameter Real k_sol_int(unit="1") = 0.8
-    "Correction factor of the interior, eq. (3) (calibrated; nominal here)";
+    "Correction factor of the interior, eq. (3) (calibrated, cabin.toml)";
   parameter Units.Fraction f_int_up = 0.4
-    "Share of the interior heat capacity and area in the upper interior (calibrated; nominal here)";
+    "Share of the interior heat capacity and area in the upper interior (calibrated, cabin.toml)";
 
   // ---- geometry and air --------------------------------------------------------------------------
   parameter Units.Area A_glass = 4.2 "Glass area of the shell";
@@ -101,7 +101,7 @@ model CabinFMU "Lumped cabin of the target vehicle, top level of the cabin FMU"
 
   // ---- interior --------------------------------------------------------------------------------------
   parameter Units.HeatCapacity C_int = 200000.0
-    "Total heat capacity of the interior (calibrated; nominal here, as the factors above)";
+    "Total heat capacity of the interior (calibrated, cabin.toml)";
   parameter Units.Area A_int = 10.0 "Total surface area of the interior";
   parameter Units.Emissivity eps_int = 0.9 "Long-wave emissivity of the interior";
   parameter Units.Fraction F_glass_int = 0.5 "View factor from the glass to the upper interior";

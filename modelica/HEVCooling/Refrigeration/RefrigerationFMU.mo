@@ -167,19 +167,20 @@ model RefrigerationFMU "Refrigeration circuit of the target vehicle (R134a), top
   parameter Units.Mass m_charge_start = 0.85 "Refrigerant charge of the circuit";
   parameter Real I_txv_start(unit="1") = 0.3 "Initial integral part of both TXV controllers";
   // soak state: saturation properties of R134a at the soak temperature, degree-5 fits in t_soak
-  // to CoolProp over -40..65 C (RefrigerationFMU_R1234yf gives its own for R1234yf)
+  // to CoolProp over -40..65 C (ln p within 0.0034 %, rho_l 0.0079 %, ln rho_v 0.017 %, h_l 0.0033 %,
+  // h_v 0.0032 %); RefrigerationFMU_R1234yf gives its own for R1234yf
   parameter Real t_soak(unit="1") = (T_wall_start - 273.15)/50
     "Scaled soak temperature of the fits, (T - 273.15 K)/50 K";
   parameter Units.AbsolutePressure p_soak = exp((((((0.002906716701)*t_soak + (-0.01752518205))*t_soak + 0.08589868057)*t_soak + (-0.3784916296))*t_soak + 1.811505301)*t_soak + 12.58725391)
-    "Saturation pressure at the soak temperature (R134a, fit to CoolProp within 0.0034 %)";
+    "Saturation pressure at the soak temperature (fit to CoolProp of the refrigerant)";
   parameter Units.Density rho_l_soak = ((((((-1.696693788))*t_soak + (-1.840166288))*t_soak + (-5.242926418))*t_soak + (-18.38822929))*t_soak + (-165.313716))*t_soak + 1294.781766
-    "Saturated liquid density at the soak temperature (R134a, fit to CoolProp within 0.0079 %)";
+    "Saturated liquid density at the soak temperature (fit to CoolProp of the refrigerant)";
   parameter Units.Density rho_v_soak = exp((((((0.006956892029)*t_soak + (-0.0141990425))*t_soak + 0.09288752134)*t_soak + (-0.3081715324))*t_soak + 1.747124638)*t_soak + 2.669171192)
-    "Saturated vapour density at the soak temperature (R134a, fit to CoolProp within 0.017 %)";
+    "Saturated vapour density at the soak temperature (fit to CoolProp of the refrigerant)";
   parameter Units.SpecificEnthalpy h_l_soak = (((((175.1819664)*t_soak + 200.1893945)*t_soak + 638.5748199)*t_soak + 3423.827817)*t_soak + 67186.48402)*t_soak + 199999.502
-    "Saturated liquid enthalpy at the soak temperature (R134a, fit to CoolProp within 0.0033 %)";
+    "Saturated liquid enthalpy at the soak temperature (fit to CoolProp of the refrigerant)";
   parameter Units.SpecificEnthalpy h_v_soak = ((((((-300.9698151))*t_soak + (-213.5253611))*t_soak + (-1005.732071))*t_soak + (-2803.975035))*t_soak + 29155.93074)*t_soak + 398604.2449
-    "Saturated vapour enthalpy at the soak temperature (R134a, fit to CoolProp within 0.0032 %)";
+    "Saturated vapour enthalpy at the soak temperature (fit to CoolProp of the refrigerant)";
   parameter Units.Volume V_vap_start = V_cond/2 + V_suction_line
     "Volume holding saturated vapour at rest (first condenser cell, suction line)";
   parameter Units.Volume V_mix_hi_start = V_cond/2 + V_sub + V_rec + V_liquid_line
