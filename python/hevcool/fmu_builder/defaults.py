@@ -205,7 +205,7 @@ def fmu_mismatches(fmu: Path, model_name: str, data_dir: Path | None = None) -> 
     start = {v.name: v.start for v in read_model_description(str(fmu)).modelVariables}
     problems = []
     for variable, (source, value) in data_values(model_name, data_dir).items():
-        where = f"{source.data_file} {getattr(source, 'key', source.table)}"
+        where = f"{source.data_file} {source.key if isinstance(source, Value) else source.table}"
         if variable not in start:
             if not (isinstance(source, Table) and source.declared_only):
                 problems.append(f"{Path(fmu).name} has no variable {variable} ({where})")
