@@ -7,8 +7,9 @@ pymoca 0.12 parses and flattens the library. Its gaps are handled here and in
   already acts like ``noEvent`` in the generated code, which has no events).
 * a package redeclared in an ``extends`` clause (``extends RefrigerationFMU(redeclare package
   Medium = HEVCooling.Media.R1234yf)``) reaches the base class's own equations but not its chained
-  ``redeclare package Medium = Medium`` of the components; the clause is made to extend a copy of
-  the base class whose package default is the redeclared package (in the parsed tree, per build).
+  ``redeclare package Medium = Medium`` of the components; in the parsed tree (per build) the
+  clause gets a copy of the base class whose package default is the redeclared package, and a
+  class that only extends becomes that copy.
 * declarations with a derived type (``input Units.Temperature T``) at the top level of the model
   and in functions lose their ``input``/``output`` prefix and description in flattening; both
   are restored from the AST, and so are the descriptions of the components' declarations
@@ -219,16 +220,11 @@ def _declared_symbols(tree, ast_class) -> dict:
     such as ``ThermalSystemFMU_R1234yf``, declares its inputs and outputs in its base class);
     a base class name is looked up from the enclosing package outwards."""
     symbols = {}
-    package = ast_class.full_reference().to_tuple()[:-1]
     for clause in ast_class.extends:
-        name = clause.component.to_tuple()
-        for depth in range(len(package), -1, -1):
-            try:
-                base = _find_class(tree, ".".join(package[:depth] + name))
-            except KeyError:
-                continue
-            symbols.update(_declared_symbols(tree, base))
-            break
+        try:
+            symbols.update(_declared_symbols(tree, _lookup(tree, ast_class, clause.component.to_tuple())))
+        except KeyError:
+            continue
     symbols.update(ast_class.symbols)
     return symbols
 
@@ -279,17 +275,13 @@ def _short_class_target(tree, ast_class, type_name: str) -> str | None:
     local = ast_class.classes.get(type_name)
     if local is not None and local.extends:
         return ".".join(local.extends[0].component.to_tuple())
-    package = ast_class.full_reference().to_tuple()[:-1]
     for clause in ast_class.extends:
-        for depth in range(len(package), -1, -1):
-            try:
-                base = _find_class(tree, ".".join(package[:depth] + clause.component.to_tuple()))
-            except KeyError:
-                continue
-            found = _short_class_target(tree, base, type_name)
-            if found:
-                return found
-            break
+        try:
+            found = _short_class_target(tree, _lookup(tree, ast_class, clause.component.to_tuple()), type_name)
+        except KeyError:
+            continue
+        if found:
+            return found
     return None
 
 
