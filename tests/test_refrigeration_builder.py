@@ -13,9 +13,8 @@ from hevcool.fmu_builder.causalize import causalize
 from hevcool.fmu_builder.flatten import flatten_model
 from hevcool.fmu import simulate
 
-CHAIN = '''within;
-package Chain "A redeclared package passed on through two component levels"
-  partial package PartialM
+#: a medium interface and the medium M2 (f = 3 x), shared by the libraries below
+MEDIA = '''  partial package PartialM
     replaceable partial function f
       input Real x;
       output Real y;
@@ -29,7 +28,11 @@ package Chain "A redeclared package passed on through two component levels"
       y := 3*x;
     end f;
   end M2;
-  model Inner
+'''
+
+CHAIN = '''within;
+package Chain "A redeclared package passed on through two component levels"
+''' + MEDIA + '''  model Inner
     replaceable package Medium = PartialM;
     Real x = 1.5;
     Real y;
@@ -59,13 +62,7 @@ end Chain;
 
 EXTENDS = '''within;
 package Variant "A package redeclared in an extends clause, passed on to a component"
-  partial package PartialM
-    replaceable partial function f
-      input Real x;
-      output Real y;
-    end f;
-  end PartialM;
-  package M1
+''' + MEDIA + '''  package M1
     function f
       input Real x;
       output Real y;
@@ -73,14 +70,6 @@ package Variant "A package redeclared in an extends clause, passed on to a compo
       y := 2*x;
     end f;
   end M1;
-  package M2
-    function f
-      input Real x;
-      output Real y;
-    algorithm
-      y := 3*x;
-    end f;
-  end M2;
   model Inner
     replaceable package Medium = PartialM;
     parameter Real x = 1.5;
