@@ -85,6 +85,13 @@ def test_an_fmu_folder_that_cannot_be_made_is_a_one_line_error(tmp_path, short_c
                    "the FMU folder /proc/no-such-folder/fmus cannot be made", "HEVCOOL_FMU_DIR")
 
 
+def test_cabin_builds_its_fmu_with_the_fmu_builder(tmp_path, no_fmus):
+    """``hevcool cabin`` builds the Cabin FMU itself (hevcool.fmu_builder): an FMU folder that
+    cannot be made is its one-line error, not an ImportError of the builder's old name."""
+    one_line_error(hevcool("cabin", "--out", tmp_path / "cabin", env=no_fmus), "the Cabin FMU could not be built",
+                   "/proc/no-such-folder/fmus")
+
+
 def test_compare_checks_its_subfolders_first(tmp_path, short_cycle, no_fmus):
     (tmp_path / "hot").write_text("")
     one_line_error(hevcool("compare", "--cycle", short_cycle, "--out", tmp_path, env=no_fmus),

@@ -33,10 +33,10 @@ _SIGNALS = Signals()
 
 
 def _fmu(name: str) -> Path:
-    from . import build
+    from .fmu_builder import build_fmu
 
     try:
-        return build.build_fmu(name)[0]
+        return build_fmu(name)[0]
     except Exception as exc:
         raise UserError(f"the {name} FMU could not be built: {exc}") from exc
 
