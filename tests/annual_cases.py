@@ -24,12 +24,21 @@ def exact_penalty(ambient_C: float, solar_W_m2: float, rh_percent: float, curvat
     return 0.02 * excess * (1.0 + curvature * 0.08 * excess) * (1.0 + 0.4 * rh_percent / 100.0)
 
 
+def exact_discomfort(ambient_C: float, solar_W_m2: float, rh_percent: float) -> float:
+    """PPD-minutes of a trip with the A/C: more in hotter, sunnier, more humid weather; linear in
+    the climate, so that the penalty grid (soak temperature = ambient + k x irradiance, irradiance,
+    humidity) interpolates it exactly."""
+    return 100.0 + 3.0 * ambient_C + 0.02 * solar_W_m2 + 0.1 * rh_percent
+
+
 def _trip(case: dict, curvature: float) -> dict:
     T, S, RH = case["ambient_C"], case["solar_W_m2"], case["rh_percent"]
     fuel = exact_baseline(T, S)
+    out = {"distance_km": 23.27}
     if case["ac"] == "on":
         fuel += exact_penalty(T, S, RH, curvature)
-    return {"fuel_l_per_100km_soc_corrected": fuel, "distance_km": 23.27}
+        out["comfort.ppd_minutes"] = exact_discomfort(T, S, RH)
+    return {**out, "fuel_l_per_100km_soc_corrected": fuel}
 
 
 #: curvature of :func:`analytic_trip`'s penalty, and of :func:`curved_trip`'s

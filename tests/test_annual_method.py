@@ -7,11 +7,11 @@ import json
 
 import numpy as np
 import pytest
-from annual_cases import CURVATURE, STRONG_CURVATURE, exact_baseline, exact_penalty
+from annual_cases import CURVATURE, STRONG_CURVATURE, exact_baseline, exact_discomfort, exact_penalty
 
 from hevcool.annual import GridSpec, TripPattern, read_weather, default_weather_file, run_annual, trip_table
 from hevcool.annual.grid import STEP_SLACK, Grid, levels
-from hevcool.annual.method import build_grids, check_sample, node_climate, penalty_points
+from hevcool.annual.method import annual_comfort, build_grids, check_sample, node_climate, penalty_points
 from hevcool.annual.report import summary_text, write_outputs
 
 
@@ -114,6 +114,30 @@ def test_annual_totals_match_the_exact_sum_and_the_check_passes(tmp_path, greens
     assert monthly[6]["cooling_fuel_l"] > 100 * monthly[0]["cooling_fuel_l"]   # July against January
     cold = result.trips[result.trips["ac"] != "on"]
     assert len(cold) > 0 and (cold["cooling_fuel_l"] == 0.0).all()
+
+
+def test_the_year_s_comfort_is_the_sum_over_the_trips_with_the_a_c(tmp_path, greensboro_trips):
+    """The discomfort of each trip with the A/C, interpolated on the penalty grid, summed over the
+    trips as the fuel is: the analytic discomfort is linear in the grid's axes, so exactly."""
+    spec = GridSpec()
+    result = run_annual(read_weather(default_weather_file()), spec=spec, out_dir=tmp_path, executor="serial",
+                        case_function="annual_cases:analytic_trip")
+    warm = greensboro_trips[greensboro_trips["ambient_C"] >= spec.ac_min_C()]
+    exact = [exact_discomfort(t, s, r) for t, s, r in zip(warm["ambient_C"], warm["solar_W_m2"], warm["rh_percent"])]
+    comfort = result.summary["comfort"]
+    assert comfort["trips"] == result.summary["trips_with_ac"] == len(warm) and comfort["trips_missing"] == 0
+    c = comfort["ppd_minutes"]
+    assert c["annual_sum"] == pytest.approx(sum(exact), rel=1e-9)
+    assert c["mean_per_trip"] == pytest.approx(sum(exact) / len(exact), rel=1e-9)
+    assert c["check_trips"] == result.summary["interpolation_check"]["trips_run"] > 0
+    assert c["check_error_percent"] == pytest.approx(0.0, abs=1e-9)
+    assert "t_eq_degree_minutes" not in comfort                  # the case function does not give it
+    cold = result.trips[result.trips["ac"] != "on"]
+    assert cold["comfort_ppd_minutes"].isna().all() and result.trips.loc[warm.index, "comfort_ppd_minutes"].notna().all()
+    write_outputs(result, tmp_path)
+    assert "comfort_ppd_minutes" in (tmp_path / "trips.csv").read_text().splitlines()[0]
+    assert "PPD-min over the" in summary_text(result)
+    assert annual_comfort(greensboro_trips.assign(ac="on"), {}) is None      # runs without comfort indices
 
 
 def test_the_check_fails_on_a_coarse_grid_of_a_curved_penalty(tmp_path, greensboro_trips):

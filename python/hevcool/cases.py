@@ -17,6 +17,8 @@ of the user interface:
                            a single pass from ``initial_soc``, GTR 15 corrected
 ``vehicle_file``,          a vehicle file (path) over the paper's vehicle (default: the paper's),
 ``vehicle_sha256``         and the SHA-256 its content must have (:func:`vehicle_case_keys`)
+``controller_file``,       a controller file (path, docs/strategies.md) over the vehicle's controller
+``controller_sha256``      settings, and the SHA-256 its content must have (:func:`vehicle_case_keys`)
 ``vehicle.<table.key>``    a vehicle-file value (file units), e.g. ``vehicle.vehicle.test_mass_kg``
                            or ``vehicle.cabin.UA_duct``
 ``controller.<name>``      a :class:`hevcool.control.ControllerParams` field in its SI unit, e.g.
@@ -37,13 +39,17 @@ from pathlib import Path
 from typing import Any
 
 from .control import ControllerParams
-from .vehicle import Vehicle, load_vehicle_file
+from .vehicle import Vehicle, VehicleFileError, apply_controller_file, load_vehicle_file
 from .scenarios import SETTINGS, Scenario, ScenarioError, get_scenario, parse_scenario_name
 
-__all__ = ["CASE_KEYS", "PREFIXES", "CaseArguments", "CaseError", "case_arguments", "vehicle_case_keys"]
+__all__ = ["CASE_KEYS", "FILE_KINDS", "PREFIXES", "CaseArguments", "CaseError", "case_arguments", "checked_vehicle",
+           "vehicle_case_keys"]
 
 #: keys of a case besides the prefixed overrides
-CASE_KEYS = ("cycle", "scenario", *SETTINGS, "initial_soc", "charge_balance", "vehicle_file", "vehicle_sha256")
+#: the files a case may name: ``<kind>_file`` and ``<kind>_sha256``
+FILE_KINDS = ("vehicle", "controller")
+CASE_KEYS = ("cycle", "scenario", *SETTINGS, "initial_soc", "charge_balance",
+             *(f"{kind}_{what}" for kind in FILE_KINDS for what in ("file", "sha256")))
 #: prefixes of the override keys
 PREFIXES = ("vehicle.", "controller.", "cabin.")
 
@@ -78,12 +84,52 @@ def _controller_value(key: str, value: Any) -> Any:
     return _float(key, value)
 
 
-def vehicle_case_keys(path) -> dict[str, str]:
-    """The case keys of the vehicle file ``path`` (checked now, before any case runs): its
-    absolute path and its SHA-256, so that a case (and a resumed sweep) runs the file it was made
-    with. Raises :class:`~hevcool.powertrain.params.VehicleFileError`."""
-    vehicle = load_vehicle_file(path)
-    return {"vehicle_file": str(Path(path).resolve()), "vehicle_sha256": vehicle.sha256}
+def checked_vehicle(vehicle_file=None, controller_file=None) -> Vehicle:
+    """The vehicle of the vehicle file with the controller file over it (either None: the paper's
+    vehicle, its own controller settings), as the options ``--vehicle FILE`` and ``--controller
+    FILE`` of every command give them (and a case, :func:`case_arguments`, or a worker of the annual
+    method). Raises :class:`~hevcool.powertrain.params.VehicleFileError`
+    whose one line starts with the option of the bad file (``--controller: my.toml: ...``)."""
+    try:
+        vehicle = load_vehicle_file(vehicle_file)
+    except VehicleFileError as exc:
+        raise VehicleFileError(f"--vehicle: {exc}") from None
+    if controller_file is None:
+        return vehicle
+    try:
+        return apply_controller_file(vehicle, controller_file)
+    except VehicleFileError as exc:
+        raise VehicleFileError(f"--controller: {exc}") from None
+
+
+def vehicle_case_keys(vehicle_file=None, controller_file=None) -> dict[str, str]:
+    """The case keys of the vehicle file and the controller file (either may be None; checked now,
+    before any case runs, :func:`checked_vehicle`): their absolute paths and SHA-256s, so that a
+    case (and a resumed sweep) runs the files it was made with."""
+    vehicle = checked_vehicle(vehicle_file, controller_file)
+    keys = {}
+    for kind, path, digest in (("vehicle", vehicle_file, vehicle.sha256),
+                               ("controller", controller_file, vehicle.controller_sha256)):
+        if path is not None:
+            keys.update({f"{kind}_file": str(Path(path).resolve()), f"{kind}_sha256": digest})
+    return keys
+
+
+def _case_vehicle(case: Mapping[str, Any]) -> Vehicle:
+    """The vehicle of the case's vehicle and controller files, each checked against its SHA-256."""
+    files = {}
+    for kind in FILE_KINDS:
+        file = case.get(f"{kind}_file")
+        if file is not None and not isinstance(file, str):
+            raise CaseError(f"case: {kind}_file: value {file!r} is not a path")
+        files[kind] = file
+    vehicle = checked_vehicle(files["vehicle"], files["controller"])
+    for kind, digest in (("vehicle", vehicle.sha256), ("controller", vehicle.controller_sha256)):
+        given = case.get(f"{kind}_sha256")
+        if given is not None and given != digest:
+            raise CaseError(f"case: {kind}_file {files[kind]}: its content changed since the case was made "
+                            f"(sha256 {str(digest)[:12]}, the case has {str(given)[:12]})")
+    return vehicle
 
 
 def case_arguments(case: Mapping[str, Any]) -> CaseArguments:
@@ -118,13 +164,7 @@ def case_arguments(case: Mapping[str, Any]) -> CaseArguments:
             raise CaseError(f"case: charge_balance: value {case['charge_balance']!r} is not "
                             f"true or false")
         options["charge_balance"] = case["charge_balance"]
-    file = case.get("vehicle_file")
-    if file is not None and not isinstance(file, str):
-        raise CaseError(f"case: vehicle_file: value {file!r} is not a path")
-    vehicle = load_vehicle_file(file)
-    if "vehicle_sha256" in case and case["vehicle_sha256"] != vehicle.sha256:
-        raise CaseError(f"case: vehicle_file {file}: its content changed since the case was made "
-                        f"(sha256 {vehicle.sha256[:12]}, the case has {str(case['vehicle_sha256'])[:12]})")
+    vehicle = _case_vehicle(case)
     if vehicle_overrides:
         vehicle = vehicle.with_values(vehicle_overrides, where="case: vehicle overrides")
     try:

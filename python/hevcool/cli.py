@@ -44,18 +44,13 @@ def _fmu(name: str) -> Path:
 def _vehicle(args):
     """The vehicle of ``--vehicle FILE`` (the paper's without it) with the controller file of
     ``--controller FILE`` over it, if given, checked before any run."""
-    from .vehicle import VehicleFileError, apply_controller_file, load_vehicle_file
+    from .cases import checked_vehicle
+    from .vehicle import VehicleFileError
 
     try:
-        vehicle = load_vehicle_file(getattr(args, "vehicle", None))
+        return checked_vehicle(getattr(args, "vehicle", None), getattr(args, "controller", None))
     except VehicleFileError as exc:
-        raise UserError(f"--vehicle: {exc}") from None
-    if getattr(args, "controller", None) is None:
-        return vehicle
-    try:
-        return apply_controller_file(vehicle, args.controller)
-    except VehicleFileError as exc:
-        raise UserError(f"--controller: {exc}") from None
+        raise UserError(str(exc)) from None
 
 
 def _fmus(vehicle) -> dict:

@@ -209,7 +209,7 @@ def _settings(args) -> Settings:
     try:
         vehicle_keys = vehicle_case_keys(args.vehicle) if args.vehicle else {}
     except VehicleFileError as exc:
-        raise OptimizeError(f"--vehicle: {exc}") from None
+        raise OptimizeError(str(exc)) from None
     return Settings(cycle, scenario.name, vehicle_keys, budget, workers, batch, args.sampler, seed,
                     getattr(args, "comfort", "ppd_minutes"), not getattr(args, "front", False))
 

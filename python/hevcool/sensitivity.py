@@ -209,19 +209,16 @@ def _runs(cycle: str, scenario, plan: SensitivityPlan) -> list[_Run]:
     return runs
 
 
-def _baseline_value(variation: Variation, scenario, baseline: Mapping[str, Any]) -> Any:
-    """The scenario's own value of a varied parameter (the centre of its tornado bar)."""
+def _baseline_value(variation: Variation, scenario, baseline: Mapping[str, Any], vehicle) -> Any:
+    """The scenario's own value of a varied parameter (the centre of its tornado bar), with the
+    controller and cabin values of the run's ``vehicle`` (its vehicle and controller files)."""
     key = variation.key
     if key in scenario.settings():
         return scenario.settings()[key]
     if key.startswith("controller."):
-        from .control import load_controller_params
-
-        return getattr(load_controller_params(), key[len("controller."):])
+        return getattr(vehicle.controller_params, key[len("controller."):])
     if key.startswith("cabin."):
-        from .chamber import load_cabin_data
-
-        return load_cabin_data()["parameters"][key[len("cabin."):]]["value"]
+        return vehicle.cabin_parameters[key[len("cabin."):]]
     if key == "initial_soc":
         return "charge-balanced"
     return baseline.get(key)
@@ -266,10 +263,11 @@ def run_sensitivity(cycle: str = "WLTC", scenario: str | None = None, out_dir: s
                     *, executor: str | None = None, workers: int | None = None,
                     scheduler: str | None = None, plan: SensitivityPlan | None = None,
                     progress: Callable[[int, int, str, Mapping[str, Any]], None] | None = None,
-                    vehicle: str | Path | None = None) -> dict[str, Any]:
+                    vehicle: str | Path | None = None, controller: str | Path | None = None) -> dict[str, Any]:
     """Run the sensitivity of ``scenario`` (default: the default one) on ``cycle`` and return
     the document written as ``sensitivity.json`` (see the module docs) for the vehicle of the
-    vehicle file ``vehicle`` (default: the paper's); the runs' records go to
+    vehicle file ``vehicle`` (default: the paper's) with the controller file ``controller`` over its
+    controller settings (default: none); the runs' records go to
     ``out_dir/runs``. ``progress(done, total, label, record)`` is called as each run finishes.
 
     Raises:
@@ -281,11 +279,11 @@ def run_sensitivity(cycle: str = "WLTC", scenario: str | None = None, out_dir: s
     t0 = time.perf_counter()
     chosen = get_scenario(scenario)
     plan = plan if plan is not None else load_plan()
-    keys = {}
-    if vehicle is not None:              # checked before the plan's cases
-        from .cases import vehicle_case_keys
+    from .cases import FILE_KINDS, checked_vehicle, vehicle_case_keys
 
-        keys = vehicle_case_keys(vehicle)
+    keys = vehicle_case_keys(vehicle, controller)      # checked before the plan's cases
+    files = {f"{kind}_{what}": keys.get(f"{kind}_{what}") for kind in FILE_KINDS for what in ("file", "sha256")}
+    run_vehicle = checked_vehicle(vehicle, controller)
     runs = [dataclasses.replace(run, case={**run.case, **keys}) for run in _runs(cycle, chosen, plan)]
     unique: dict[str, dict] = {}
     for run in runs:                    # a value equal to the scenario's own is the baseline run
@@ -332,6 +330,7 @@ def run_sensitivity(cycle: str = "WLTC", scenario: str | None = None, out_dir: s
     return {
         "cycle": cycle,
         "scenario": {**chosen.settings(), "description": chosen.description},
+        **files,
         "complete": all(s == "ok" for s in statuses),
         "n_runs": len(unique),
         "paper": paper,
@@ -341,7 +340,7 @@ def run_sensitivity(cycle: str = "WLTC", scenario: str | None = None, out_dir: s
         "combinations": combinations,
         "parameters": [{"parameter": v.parameter, "label": v.label, "key": v.key, "unit": v.unit,
                         "values": list(v.values),
-                        "baseline_value": _baseline_value(v, chosen, baseline),
+                        "baseline_value": _baseline_value(v, chosen, baseline, run_vehicle),
                         "with": dict(v.with_keys), "note": v.note, "source": v.source}
                        for v in plan.variations],
         "wall_time_s": time.perf_counter() - t0,
@@ -511,6 +510,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", default="out/sensitivity", help="output folder (default out/sensitivity)")
     parser.add_argument("--vehicle", metavar="FILE", help="vehicle file (docs/vehicle-file.md) over the "
                         "paper's vehicle")
+    parser.add_argument("--controller", metavar="FILE", help="controller file (docs/strategies.md) over the "
+                        "vehicle's controller settings")
     parser.add_argument("--plan", metavar="FILE", help="parameter ranges and combinations (default: the "
                         "packaged hevcool/data/sensitivity.toml)")
     parser.add_argument("--executor", help="processes (default), serial, or dask")
@@ -559,7 +560,7 @@ def main(args) -> int:
     try:
         doc = run_sensitivity(args.cycle, args.scenario, args.out, executor=args.executor,
                               workers=args.workers, scheduler=args.scheduler, plan=plan, progress=update,
-                              vehicle=args.vehicle)
+                              vehicle=args.vehicle, controller=args.controller)
     finally:
         close()
     files = write_outputs(doc, args.out)

@@ -9,8 +9,10 @@
 and, from the sweep (:mod:`hevcool.sweep.shipping`), the paths of the FMUs and the cycle file as
 ``file.Cabin.fmu``, ``file.ThermalSystem.fmu`` (the thermal system of the vehicle's refrigerant)
 and ``file.cycle.csv`` (without them the FMUs are built from the checkout and the cycle is looked
-up by name), and of the vehicle file as ``file.vehicle.toml`` (without it: the paper's vehicle). ``fmus`` identifies the FMU build
-(a hash of the files), so that a re-run after a rebuild does not reuse old results. The FMU
+up by name), of the vehicle file as ``file.vehicle.toml`` (without it: the paper's vehicle) and of
+the controller file as ``file.controller.toml`` (without it: the vehicle's controller settings).
+``fmus`` identifies the build of the FMUs and the content of these files (a hash of them all), so
+that a re-run after a rebuild or with another file does not reuse old results. The FMU
 instances are kept per worker process and reset for every case.
 
 A run whose FMU fails at the case's tolerance is repeated once at a tenth of it (CVODE failed
@@ -28,14 +30,16 @@ from ..cosim import FMU_NAMES, Climate, CoSimulation, RunError, RunOptions
 from ..fmu import FMUError, FMUInstances
 from ..scenarios import parse_fresh_air, parse_soak_hours
 from ..sweep.shipping import FILE_PREFIX
-from ..vehicle import load_vehicle_file
+from ..cases import checked_vehicle
 
-__all__ = ["CYCLE_FILE", "RESULT_KEYS", "VEHICLE_FILE", "fmu_file", "run_trip"]
+__all__ = ["COMFORT_KEYS", "CONTROLLER_FILE", "CYCLE_FILE", "RESULT_KEYS", "VEHICLE_FILE", "fmu_file", "run_trip"]
 
 #: name of the shipped drive-cycle file
 CYCLE_FILE = "cycle.csv"
 #: name of the shipped vehicle file
 VEHICLE_FILE = "vehicle.toml"
+#: name of the shipped controller file
+CONTROLLER_FILE = "controller.toml"
 
 #: what a case returns: the run summary's scalar results
 RESULT_KEYS = (
@@ -44,6 +48,8 @@ RESULT_KEYS = (
     "pump_electric_kWh", "condenser_fan_electric_kWh", "cabin_start_C", "battery_start_C",
     "soak_hours", "cabin_final_C", "battery_max_C", "fresh_air_share_mean",
 )
+#: ... and the discomfort over the trip (its summary's comfort section), as ``comfort.<key>``
+COMFORT_KEYS = ("ppd_minutes", "t_eq_degree_minutes")
 
 _INSTANCES = FMUInstances()      # this worker process's FMU instances (see hevcool.sweep.worker)
 
@@ -73,7 +79,7 @@ def run_trip(case: dict) -> dict:
         fresh_air=parse_fresh_air("fresh_air", case.get("fresh_air", "auto")),
         dt_s=float(case.get("dt_s", 1.0)), tolerance=float(case.get("tolerance", 1e-6)))
     cycle = case.get(FILE_PREFIX + CYCLE_FILE, case.get("cycle", "WLTC"))
-    vehicle = load_vehicle_file(case.get(FILE_PREFIX + VEHICLE_FILE))
+    vehicle = checked_vehicle(case.get(FILE_PREFIX + VEHICLE_FILE), case.get(FILE_PREFIX + CONTROLLER_FILE))
     try:
         summary = CoSimulation(cycle, climate, options, fmus=_fmus(case), vehicle=vehicle,
                                instances=_INSTANCES).run().summary
@@ -81,4 +87,5 @@ def run_trip(case: dict) -> dict:
         options = dataclasses.replace(options, tolerance=options.tolerance / 10.0)
         summary = CoSimulation(cycle, climate, options, fmus=_fmus(case), vehicle=vehicle,
                                instances=_INSTANCES).run().summary
-    return {**{key: summary[key] for key in RESULT_KEYS}, "tolerance_used": options.tolerance}
+    return {**{key: summary[key] for key in RESULT_KEYS},
+            **{f"comfort.{key}": summary["comfort"][key] for key in COMFORT_KEYS}, "tolerance_used": options.tolerance}

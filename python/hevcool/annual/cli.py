@@ -52,6 +52,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="TMY3 (.csv) or EPW file (default: pvlib's TMY3 of Greensboro, NC)")
     w.add_argument("--vehicle", metavar="FILE", help="vehicle file (docs/vehicle-file.md) over the paper's "
                    "vehicle")
+    w.add_argument("--controller", metavar="FILE", help="controller file (docs/strategies.md) over the "
+                   "vehicle's controller settings, e.g. a named strategy of strategies/")
     w.add_argument("--cycle", default="WLTC", help="trip cycle: NEDC, WLTC or a CSV file (default WLTC)")
     w.add_argument("--km-per-year", type=float, default=15000.0, help="annual distance in km (default 15000)")
     w.add_argument("--trip-hours", type=_hours, default=DEFAULT_START_HOURS, metavar="LIST",
@@ -125,7 +127,7 @@ def _inputs(args):
     pattern = TripPattern(args.km_per_year, args.trip_hours, args.cycle)
     scenario = Scenario(cycle=args.cycle, soak=args.soak, soak_hours=args.soak_hours,
                         occupants=args.occupants, fresh_air=args.fresh_air, dt_s=args.dt,
-                        tolerance=args.tolerance, vehicle_file=args.vehicle)
+                        tolerance=args.tolerance, vehicle_file=args.vehicle, controller_file=args.controller)
     spec = GridSpec(ambient_step_K=args.ambient_step, solar_step_W_m2=args.solar_step,
                     rh_step_percent=args.rh_step, ac_min_ambient_C=args.ac_min_ambient,
                     check_trips=args.check_trips)

@@ -30,6 +30,10 @@ runs the compressor to dry the air, so mild trips carry that cost too).
    under such sampling; its standard error is given); the check passes when it is within
    ``check_limit`` (3 %), or, where the cooling fuel is tiny (a cool place), when the error is
    within ``check_floor_of_fuel`` (0.03 %, 3 % of a 1 % penalty) of the annual fuel.
+4. Comfort (:func:`annual_comfort`): each trip with the A/C gets the discomfort of its run
+   (``ppd_minutes``, ``t_eq_degree_minutes`` of the summary's comfort section) interpolated on the
+   penalty grid from the A/C nodes' runs; the year's is the sum over those trips, each counted once
+   as the fuel counts them, with the check's trips compared with their direct runs.
 
 Charge balance: every run is a single pass from the initial SoC at which the powertrain alone is
 charge-balanced over the cycle at that ambient (:func:`balanced_soc`, milliseconds), corrected for
@@ -53,12 +57,12 @@ import numpy as np
 import pandas as pd
 
 from ..sweep import case_id, run_sweep
-from .case import CYCLE_FILE, VEHICLE_FILE, fmu_file
+from .case import COMFORT_KEYS, CONTROLLER_FILE, CYCLE_FILE, VEHICLE_FILE, fmu_file
 from .grid import Grid, levels
 from .trips import TripPattern, trip_table
 from .weather import Weather
 
-__all__ = ["CASE_FUNCTION", "AnnualError", "AnnualResult", "GridSpec", "Scenario", "balanced_soc",
+__all__ = ["CASE_FUNCTION", "AnnualError", "AnnualResult", "GridSpec", "Scenario", "annual_comfort", "balanced_soc",
            "run_annual"]
 
 CASE_FUNCTION = "hevcool.annual.case:run_trip"
@@ -79,8 +83,9 @@ class AnnualError(RuntimeError):
 class Scenario:
     """What every run of the year shares: the cycle, the soak (``"sun"``: parked in the hour's
     climate for ``soak_hours`` or until saturation; ``"shade"``: at the ambient temperature),
-    occupants, fresh-air share (None: automatic), communication step (s), solver tolerance and the
-    vehicle file (None: the paper's vehicle)."""
+    occupants, fresh-air share (None: automatic), communication step (s), solver tolerance, the
+    vehicle file (None: the paper's vehicle) and the controller file over its controller settings
+    (None: the vehicle's own)."""
 
     cycle: str = "WLTC"
     soak: str = "sun"
@@ -90,12 +95,12 @@ class Scenario:
     dt_s: float = 1.0
     tolerance: float = 1e-4
     vehicle_file: str | None = None
+    controller_file: str | None = None
 
     def __post_init__(self):
         from ..cosim import RunOptions
-        from ..vehicle import load_vehicle_file
 
-        load_vehicle_file(self.vehicle_file)             # its checks, before anything runs
+        self.vehicle()                                   # the files' checks, before anything runs
 
         if not isinstance(self.cycle, (str, Path)):
             raise TypeError(f"Scenario: cycle = {self.cycle!r} is a {type(self.cycle).__name__}, not a cycle "
@@ -112,6 +117,21 @@ class Scenario:
         from ..cycles import load_cycle
 
         _check_cost(load_cycle(self.cycle), options)     # a step that would take days per run
+
+
+    def vehicle(self):
+        """The vehicle of the vehicle file with the controller file over it
+        (:func:`hevcool.cases.checked_vehicle`)."""
+        from ..cases import checked_vehicle
+
+        return checked_vehicle(self.vehicle_file, self.controller_file)
+
+    def files(self) -> dict[str, str]:
+        """The paths and SHA-256s of the vehicle and controller files (None where not given), for
+        ``annual.json``."""
+        vehicle = self.vehicle()
+        return {"vehicle_file": self.vehicle_file, "vehicle_sha256": vehicle.sha256 if self.vehicle_file else None,
+                "controller_file": self.controller_file, "controller_sha256": vehicle.controller_sha256}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -154,14 +174,15 @@ class GridSpec:
         if isinstance(self.check_trips, bool) or not isinstance(self.check_trips, int) or self.check_trips < 0:
             raise ValueError(f"check trips {self.check_trips!r} must be a whole number >= 0")
 
-    def ac_min_C(self, vehicle_file: str | None = None) -> float:
+    def ac_min_C(self, vehicle=None) -> float:
         """The lowest ambient of the A/C, °C: ``ac_min_ambient_C``, or if None the lock-out of the
-        climate control of the vehicle of ``vehicle_file`` (None: the paper's vehicle)."""
+        climate control of ``vehicle`` (a :class:`hevcool.vehicle.Vehicle`; None: the paper's)."""
         if self.ac_min_ambient_C is not None:
             return float(self.ac_min_ambient_C)
-        from ..vehicle import load_vehicle_file
+        from ..vehicle import default_vehicle
 
-        return round(load_vehicle_file(vehicle_file).controller_params.T_ambient_lockout - 273.15, 6)
+        vehicle = vehicle if vehicle is not None else default_vehicle()
+        return round(vehicle.controller_params.T_ambient_lockout - 273.15, 6)
 
 
 @dataclasses.dataclass
@@ -195,27 +216,29 @@ def balanced_soc(cycle: str, ambient_C: float, vehicle_file: str | None = None) 
     return float(df.attrs["summary"]["initial_soc"])
 
 
-def _files(cycle: str, vehicle_file: str | None = None) -> dict[str, Path]:
+def _files(scenario: Scenario) -> dict[str, Path]:
     """The FMUs of the vehicle by role (built if out of date), the cycle file and the vehicle
-    file, for the workers."""
+    and controller files, for the workers."""
     from ..fmu_builder import build_fmu
     from ..cycles import CycleError, load_cycle
-    from ..vehicle import load_vehicle_file
+
+    cycle = scenario.cycle
 
     try:
         source = Path(load_cycle(cycle).source)
     except CycleError as exc:
         raise AnnualError(str(exc)) from None
     files = {}
-    roles = {"Cabin": "Cabin", "ThermalSystem": load_vehicle_file(vehicle_file).thermal_fmu}
+    roles = {"Cabin": "Cabin", "ThermalSystem": scenario.vehicle().thermal_fmu}
     for role, name in roles.items():
         try:
             files[fmu_file(role)] = build_fmu(name)[0]
         except Exception as exc:          # a build error of any kind: name it, stop
             raise AnnualError(f"the {name} FMU could not be built: {exc}") from exc
     files[CYCLE_FILE] = source
-    if vehicle_file is not None:
-        files[VEHICLE_FILE] = Path(vehicle_file)
+    for name, path in ((VEHICLE_FILE, scenario.vehicle_file), (CONTROLLER_FILE, scenario.controller_file)):
+        if path is not None:
+            files[name] = Path(path)
     return files
 
 
@@ -228,12 +251,10 @@ def soak_rise_K_m2_W(scenario: Scenario, files: dict[str, Path], warm: pd.DataFr
     if scenario.soak != "sun" or warm.empty or warm["solar_W_m2"].max() <= 0.0:
         return 0.0
     T, S = float(warm["ambient_C"].mean()), float(warm["solar_W_m2"].max())
-    from ..vehicle import load_vehicle_file
-
     options = RunOptions(soak="sun", soak_hours=scenario.soak_hours, tolerance=1e-6)
     simulation = CoSimulation(files[CYCLE_FILE], Climate(T + 273.15, S, 0.5), options,
                               fmus={name: files[fmu_file(name)] for name in FMU_NAMES},
-                              vehicle=load_vehicle_file(scenario.vehicle_file))
+                              vehicle=scenario.vehicle())
     with FMUInstances() as instances:
         start = simulation.start_state(instances)
     return max(0.0, (start.battery_K - 273.15 - T) / S)
@@ -395,23 +416,36 @@ def _sweep(cases, out_dir, files, label, progress, case_function, **run):
                      progress=callback, **run).table
 
 
-def _node_values(table: pd.DataFrame, where) -> tuple[dict, dict, list[str]]:
-    """Fuel (l/100 km) of the successful baseline and A/C nodes; the errors of the failed ones."""
+def _comfort_of(row) -> dict[str, float]:
+    """The comfort indices (:data:`~.case.COMFORT_KEYS`) of a run's row, those it has."""
+    return {key: float(row[f"comfort.{key}"]) for key in COMFORT_KEYS
+            if f"comfort.{key}" in row and pd.notna(row[f"comfort.{key}"])}
+
+
+def _node_values(table: pd.DataFrame, where) -> tuple[dict, dict, dict, list[str]]:
+    """Fuel (l/100 km) of the successful baseline and A/C nodes, the comfort indices of the A/C
+    nodes (``{key: {node: value}}``); the errors of the failed ones."""
     off, on, failed = {}, {}, []
+    comfort: dict[str, dict] = {key: {} for key in COMFORT_KEYS}
     for (kind, node), (_, row) in zip(where, table.iterrows()):
         if row["status"] != "ok":
             failed.append(f"{kind} {row['ambient_C']:g} °C, {row['solar_W_m2']:g} W/m², "
                           f"{row['rh_percent']:g} %: {row['error']}")
             continue
         (off if kind == "off" else on)[node] = float(row[_FUEL])
-    return off, on, failed
+        if kind == "on":
+            for key, value in _comfort_of(row).items():
+                comfort[key][node] = value
+    return off, on, comfort, failed
 
 
 def interpolate_trips(trips: pd.DataFrame, spec: GridSpec, on: Grid | None, off: Grid, off_values: dict,
-                      on_values: dict, soak_rise_K_m2_W: float) -> pd.DataFrame:
+                      on_values: dict, soak_rise_K_m2_W: float, on_comfort: dict | None = None) -> pd.DataFrame:
     """The trips with ``baseline_l_per_100km``, ``penalty_l_per_100km`` and their fuels in l. A
     penalty node's penalty is its A/C run minus the baseline interpolated at its climate (the
-    baseline is smooth: its interpolation error is below 1e-3 l/100 km)."""
+    baseline is smooth: its interpolation error is below 1e-3 l/100 km). With ``on_comfort``
+    (``{key: {node: value}}`` of the A/C nodes' runs) the trips with the A/C get their comfort
+    indices interpolated on the penalty grid as ``comfort_<key>`` (NaN for the others)."""
     out = trips.copy()
     out["baseline_l_per_100km"] = off.interpolate(off_values, trips[list(_AXES_OFF)].to_numpy())
     warm = (trips["ambient_C"] >= spec.ac_min_C()).to_numpy()
@@ -419,6 +453,11 @@ def interpolate_trips(trips: pd.DataFrame, spec: GridSpec, on: Grid | None, off:
     if on is not None and warm.any():
         node_penalty = _node_penalties(on, off, off_values, on_values, soak_rise_K_m2_W)
         penalty[warm] = on.interpolate(node_penalty, penalty_points(trips[warm], soak_rise_K_m2_W))
+    for key, values in (on_comfort or {}).items():
+        column = np.full(len(trips), np.nan)
+        if on is not None and warm.any() and values:
+            column[warm] = on.interpolate(values, penalty_points(trips[warm], soak_rise_K_m2_W))
+        out[f"comfort_{key}"] = column
     out["ac"] = np.where(warm, "on", "off (too cold)")
     out["penalty_l_per_100km"] = penalty
     out["fuel_l_per_100km"] = out["baseline_l_per_100km"] + out["penalty_l_per_100km"]
@@ -464,7 +503,10 @@ def _check(trips, sample, table, spec, annual_cooling_l, annual_fuel_l, scenario
                      "penalty_error_percent": 100.0 * (interpolated - direct) / interpolated if interpolated else
                      (0.0 if direct == 0.0 else -math.inf),
                      "baseline_direct_l_per_100km": float(off[_FUEL]),
-                     "baseline_interpolated_l_per_100km": float(trip["baseline_l_per_100km"])})
+                     "baseline_interpolated_l_per_100km": float(trip["baseline_l_per_100km"]),
+                     **{f"comfort_{key}_direct": value for key, value in _comfort_of(on).items()},
+                     **{f"comfort_{key}_interpolated": float(trip[f"comfort_{key}"]) for key in COMFORT_KEYS
+                        if f"comfort_{key}" in trip}})
     result: dict[str, Any] = {
         "method": "trips sampled in proportion to their interpolated cooling fuel (the middles of equal "
                   "parts of its cumulative sum) and run directly with and without A/C; the error of the "
@@ -515,6 +557,32 @@ def _monthly(trips: pd.DataFrame) -> list[dict]:
     return out
 
 
+def annual_comfort(trips: pd.DataFrame, check: dict) -> dict | None:
+    """The year's discomfort (None if the runs gave no comfort indices): for each index
+    (:data:`~.case.COMFORT_KEYS`) the sum and the mean over the trips with the A/C, each trip
+    counted once, as the fuel sums the trips (each trip is one cycle); and how far the
+    interpolated indices of the check's trips are from their direct runs."""
+    warm = trips[trips["ac"] == "on"]
+    keys = [key for key in COMFORT_KEYS if f"comfort_{key}" in trips and warm[f"comfort_{key}"].notna().any()]
+    if not keys:
+        return None
+    out: dict[str, Any] = {
+        "over": "the trips with the A/C (colder ones have it locked out: cooling does not change their "
+                "comfort, and hevcool does not model heating); each trip counted once, as the fuel sums them",
+        "trips": int(len(warm)), "trips_missing": int(warm[f"comfort_{keys[0]}"].isna().sum())}
+    samples = check.get("samples", [])
+    for key in keys:
+        values = warm[f"comfort_{key}"].dropna()
+        pairs = [(r[f"comfort_{key}_interpolated"], r[f"comfort_{key}_direct"]) for r in samples
+                 if f"comfort_{key}_direct" in r and f"comfort_{key}_interpolated" in r]
+        direct = sum(d for _, d in pairs)
+        out[key] = {"annual_sum": float(values.sum()), "mean_per_trip": float(values.mean()),
+                    "check_trips": len(pairs),
+                    "check_error_percent": 100.0 * (sum(i for i, _ in pairs) - direct) / direct
+                    if pairs and direct > 0 else None}
+    return out
+
+
 def run_annual(weather: Weather, pattern: TripPattern = TripPattern(), scenario: Scenario | None = None,
                spec: GridSpec = GridSpec(), out_dir: str | Path = "out/annual", *, executor: str | None = None,
                scheduler: str | None = None, workers: int | None = None, resume: bool = True,
@@ -533,16 +601,16 @@ def run_annual(weather: Weather, pattern: TripPattern = TripPattern(), scenario:
     if scenario.cycle != pattern.cycle:
         raise ValueError(f"scenario cycle {scenario.cycle!r} is not the trip cycle {pattern.cycle!r}")
     out_dir = Path(out_dir)
-    spec = dataclasses.replace(spec, ac_min_ambient_C=spec.ac_min_C(scenario.vehicle_file))
+    spec = dataclasses.replace(spec, ac_min_ambient_C=spec.ac_min_C(scenario.vehicle()))
     trips = trip_table(weather, pattern)
-    files = _files(pattern.cycle, scenario.vehicle_file)
+    files = _files(scenario)
     files_id = _files_id(files)
     run = {"executor": executor, "scheduler": scheduler, "workers": workers, "resume": resume}
 
     soak_rise = soak_rise_K_m2_W(scenario, files, trips[trips["ambient_C"] >= spec.ac_min_C()])
     on, off, cases, where = _grid_cases(trips, spec, scenario, files_id, soak_rise)
     grid_table = _sweep(cases, out_dir / "grid", files, "grid", progress, case_function, **run)
-    off_values, on_values, failed = _node_values(grid_table, where)
+    off_values, on_values, on_comfort, failed = _node_values(grid_table, where)
     refinement = None
     warm = trips[trips["ambient_C"] >= spec.ac_min_C()]
     if spec.refine and on is not None and not warm.empty:
@@ -558,8 +626,8 @@ def run_annual(weather: Weather, pattern: TripPattern = TripPattern(), scenario:
             cases, where = _cases_for(on, off, trips, spec, scenario, files_id, soak_rise)
             grid_table = _sweep(cases, out_dir / "grid", files, "refined grid", progress, case_function,
                                 **{**run, "resume": True}, rerun_failed=False)
-            off_values, on_values, failed = _node_values(grid_table, where)
-    trips = interpolate_trips(trips, spec, on, off, off_values, on_values, soak_rise)
+            off_values, on_values, on_comfort, failed = _node_values(grid_table, where)
+    trips = interpolate_trips(trips, spec, on, off, off_values, on_values, soak_rise, on_comfort)
 
     known = trips["fuel_l"].notna()
     annual_cooling = float(trips.loc[known, "cooling_fuel_l"].sum())
@@ -595,10 +663,11 @@ def run_annual(weather: Weather, pattern: TripPattern = TripPattern(), scenario:
         "annual_cooling_fuel_l": annual_cooling,
         "cooling_penalty_percent": 100.0 * annual_cooling / baseline_l if baseline_l > 0 else 0.0,
         "monthly": _monthly(trips[known]),
+        "comfort": annual_comfort(trips, check),
         "interpolation_check": check,
         "missing_data": weather.missing,
         "weather_notes": list(weather.notes),
-        "scenario": {**dataclasses.asdict(scenario), "charge_balance": "single pass from the powertrain's "
+        "scenario": {**dataclasses.asdict(scenario), **scenario.files(), "charge_balance": "single pass from the powertrain's "
                      "charge-balanced SoC at the ambient, GTR 15 SoC correction"},
         "grid": {**dataclasses.asdict(spec),
                  "penalty_levels": None if on is None else {n: a.tolist() for n, a in zip(on.names, on.axes)},

@@ -65,7 +65,8 @@ def write_outputs(result: AnnualResult, out_dir: Path) -> dict[str, Path]:
     """Write ``annual.json`` (strict JSON), ``trips.csv`` and ``annual.png`` into ``out_dir``,
     atomically and together (:func:`hevcool.outputs.write_files`, ``annual.json`` last)."""
     text = json_text(result.summary)
-    writers = {"trips.csv": lambda p: result.trips[list(TRIP_COLUMNS)].to_csv(p, index=False, float_format="%.6g"),
+    columns = [*TRIP_COLUMNS, *(c for c in result.trips.columns if c.startswith("comfort_"))]
+    writers = {"trips.csv": lambda p: result.trips[columns].to_csv(p, index=False, float_format="%.6g"),
                "annual.png": lambda p: plot_annual(result, p),
                "annual.json": lambda p: p.write_text(text, encoding="utf-8")}
     write_files(out_dir, writers, last="annual.json")
@@ -92,6 +93,13 @@ def summary_text(result: AnnualResult) -> str:
         top = max(s["monthly"], key=lambda m: m["cooling_fuel_l"])
         lines.append(f"  most cooling in {_MONTHS[top['month'] - 1]}: {top['cooling_fuel_l']:.2f} l "
                      f"(+{top['cooling_penalty_percent']:.1f} %)")
+    comfort = s.get("comfort")
+    if comfort and "ppd_minutes" in comfort:
+        c = comfort["ppd_minutes"]
+        error = "" if c["check_error_percent"] is None else \
+            f"; the check's trips {c['check_error_percent']:+.1f} % from their direct runs"
+        lines.append(f"  comfort: {c['annual_sum']:.0f} PPD-min over the {comfort['trips']} trips with the A/C, "
+                     f"{c['mean_per_trip']:.1f} a trip{error}")
     if check.get("trips_run"):
         verdict = "passed" if check["passed"] else "NOT passed"
         lines.append(f"  interpolation check: {check['trips_run']} trips run directly; estimated error of the "

@@ -53,6 +53,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a vehicle file (docs/vehicle-file.md) that every case runs, or a "
                         "vehicle-file parameter 'table.key' and values to sweep, e.g. "
                         "vehicle.test_mass_kg=2300,2500 or cabin.UA_duct=0,5 (repeatable)")
+    g.add_argument("--controller", metavar="FILE",
+                   help="a controller file (docs/strategies.md) that every case runs over the vehicle's "
+                        "controller settings")
     r = p.add_argument_group("running")
     r.add_argument("--out", metavar="DIR", default="out/sweep",
                    help="output folder (default: out/sweep)")
@@ -126,23 +129,22 @@ def _ranges(args: argparse.Namespace) -> dict[str, Any]:
     }
 
 
-def _vehicle_file(args: argparse.Namespace) -> dict[str, str]:
-    """The case keys of the ``--vehicle FILE`` (at most one), checked before any case runs."""
+def _file_keys(args: argparse.Namespace) -> dict[str, str]:
+    """The case keys of the ``--vehicle FILE`` (at most one) and the ``--controller FILE``, checked
+    before any case runs."""
     from ..cases import vehicle_case_keys
     from ..powertrain.params import VehicleFileError
 
     files = [text for text in args.vehicle if "=" not in text]
     if len(files) > 1:
         raise GridError(f"--vehicle: give one vehicle file, not {len(files)} ({', '.join(files)})")
-    if not files:
-        return {}
-    if not Path(files[0]).is_file():
+    if files and not Path(files[0]).is_file():
         raise GridError(f"--vehicle {files[0]!r}: no such vehicle file (to sweep a vehicle parameter, give "
                         f"KEY=VALUE, e.g. vehicle.test_mass_kg=2300,2500)")
     try:
-        return vehicle_case_keys(files[0])
+        return vehicle_case_keys(files[0] if files else None, args.controller)
     except VehicleFileError as exc:
-        raise GridError(f"--vehicle: {exc}") from None
+        raise GridError(str(exc)) from None
 
 
 def _baseline(args: argparse.Namespace) -> dict[str, Any] | None:
@@ -207,7 +209,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         with Signals().installed():
             ranges = read_grid_ranges(args.grid) if args.grid else {}
             cases = define_grid(**merge_ranges(ranges, _ranges(args)))
-            cases = [{**case, **_vehicle_file(args)} for case in cases]
+            files = _file_keys(args)
+            cases = [{**case, **files} for case in cases]
             if args.case_function == DEFAULT_CASE_FUNCTION:
                 _check_runs(cases)
             result = run_sweep(cases, args.out, executor=args.executor, scheduler=args.scheduler,
