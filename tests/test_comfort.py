@@ -135,18 +135,31 @@ def test_a_sweep_case_has_the_comfort_keys_flat(short_cycle, project_fmus):
 # -- the set point trades fuel against comfort -------------------------------------------------------------
 
 def run_at(cycle, set_point_K):
+    """Fuel (l/100 km), discomfort (PPD-min) and the PMV at the end with the cabin band 1 K wide around
+    ``set_point_K`` from the start, on the shaded hot climate (35 °C, 800 W/m², 40 % RH)."""
     band = {"controller.T_cabin_low": round(set_point_K - 0.5, 6), "controller.T_cabin_high": round(set_point_K + 0.5, 6),
             "controller.T_cabin_set": set_point_K, "controller.T_cabin_set_start": set_point_K}
     s = get_scenario("paper-hot-shade")
     summary = CoSimulation(cycle, Climate(**s.climate_kwargs()), RunOptions(**s.options_kwargs()),
                            vehicle=default_vehicle().with_values(band)).run().summary
-    return summary["fuel_l_per_100km_soc_corrected"], summary["comfort"]["ppd_minutes"]
+    return summary["fuel_l_per_100km_soc_corrected"], summary["comfort"]["ppd_minutes"], summary["comfort"]["pmv_end"]
 
 
-def test_a_cooler_set_point_costs_fuel_and_buys_comfort_a_warmer_one_the_reverse(tmp_path, project_fmus):
-    """Around 25.5 C (where the occupant in 0.5 clo is on the warm side of neutral; below about
-    23.5 C cooling further no longer improves the PMV, see docs/strategies.md)."""
+def test_a_cooler_set_point_costs_fuel_and_buys_comfort_down_to_the_comfort_optimum(tmp_path, project_fmus):
+    """Set points 22.5-26.5 °C over the first 600 s of the NEDC (docs/strategies.md, "The set point's
+    trade-off"). The discomfort (PPD-minutes, two-sided: PPD is symmetric in PMV) has its least at
+    a set point inside the range, the comfort optimum. Warmer than it, a cooler set point costs fuel
+    and buys comfort, a warmer one the reverse; cooler than it, a cooler set point costs fuel and
+    buys no comfort: the occupant (0.5 clo, 1.2 met) in the vent air at full blower is overcooled
+    (PMV below 0 at the end) and the discomfort grows again."""
     cycle = nedc_cut(tmp_path / "nedc600.csv", 600)
-    cooler, middle, warmer = (run_at(cycle, t) for t in (297.65, 298.65, 299.65))
-    assert cooler[0] > middle[0] > warmer[0]          # fuel
-    assert cooler[1] < middle[1] < warmer[1]          # discomfort
+    set_points_C = [22.5, 23.5, 24.5, 25.5, 26.5]
+    runs = [run_at(cycle, round(t + 273.15, 6)) for t in set_points_C]
+    fuel, discomfort, pmv_end = (np.array(column) for column in zip(*runs))
+    best = int(np.argmin(discomfort))
+    assert 0 < best < len(set_points_C) - 1, (set_points_C, discomfort)   # an optimum inside the range
+    warm = slice(best, None)                       # the optimum and the warmer set points
+    assert np.all(np.diff(fuel[warm]) < 0.0) and np.all(np.diff(discomfort[warm]) > 0.0)
+    cool = slice(0, best)                          # cooler than the optimum
+    assert np.all(fuel[cool] > fuel[best]) and np.all(discomfort[cool] > discomfort[best])
+    assert np.all(pmv_end[cool] < 0.0) and pmv_end[-1] > 0.0   # overcooled below, warm at the top
