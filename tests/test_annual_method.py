@@ -131,6 +131,13 @@ def test_the_year_s_comfort_is_the_sum_over_the_trips_with_the_a_c(tmp_path, gre
     assert c["mean_per_trip"] == pytest.approx(sum(exact) / len(exact), rel=1e-9)
     assert c["check_trips"] == result.summary["interpolation_check"]["trips_run"] > 0
     assert c["check_error_percent"] == pytest.approx(0.0, abs=1e-9)
+    bands = c["by_ambient"]                                     # 5 K bands of the trips' ambient
+    assert sum(b["trips"] for b in bands) == len(warm) and sum(b["sum"] for b in bands) == pytest.approx(sum(exact))
+    assert all(b["ambient_to_C"] - b["ambient_from_C"] == 5.0 for b in bands)
+    hottest = max(bands, key=lambda b: b["ambient_from_C"])
+    in_hottest = warm[warm["ambient_C"] >= hottest["ambient_from_C"]]
+    assert hottest["trips"] == len(in_hottest)
+    assert sum(b["cooling_fuel_l"] for b in bands) == pytest.approx(result.summary["annual_cooling_fuel_l"])
     assert "t_eq_degree_minutes" not in comfort                  # the case function does not give it
     cold = result.trips[result.trips["ac"] != "on"]
     assert cold["comfort_ppd_minutes"].isna().all() and result.trips.loc[warm.index, "comfort_ppd_minutes"].notna().all()

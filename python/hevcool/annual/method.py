@@ -557,11 +557,17 @@ def _monthly(trips: pd.DataFrame) -> list[dict]:
     return out
 
 
+#: width of the ambient bands (K) of the year's comfort, which tell the trips that need cooling
+#: from the mild and cool ones (whose discomfort is mostly cold: hevcool models no heating)
+COMFORT_BAND_K = 5.0
+
+
 def annual_comfort(trips: pd.DataFrame, check: dict) -> dict | None:
     """The year's discomfort (None if the runs gave no comfort indices): for each index
     (:data:`~.case.COMFORT_KEYS`) the sum and the mean over the trips with the A/C, each trip
-    counted once, as the fuel sums the trips (each trip is one cycle); and how far the
-    interpolated indices of the check's trips are from their direct runs."""
+    counted once, as the fuel sums the trips (each trip is one cycle), and the sums by ambient band
+    (:data:`COMFORT_BAND_K`) with the band's cooling fuel; and how far the interpolated indices of
+    the check's trips are from their direct runs."""
     warm = trips[trips["ac"] == "on"]
     keys = [key for key in COMFORT_KEYS if f"comfort_{key}" in trips and warm[f"comfort_{key}"].notna().any()]
     if not keys:
@@ -571,15 +577,20 @@ def annual_comfort(trips: pd.DataFrame, check: dict) -> dict | None:
                 "comfort, and hevcool does not model heating); each trip counted once, as the fuel sums them",
         "trips": int(len(warm)), "trips_missing": int(warm[f"comfort_{keys[0]}"].isna().sum())}
     samples = check.get("samples", [])
+    band = np.floor(warm["ambient_C"].to_numpy() / COMFORT_BAND_K) * COMFORT_BAND_K
     for key in keys:
-        values = warm[f"comfort_{key}"].dropna()
+        values = warm[f"comfort_{key}"]
         pairs = [(r[f"comfort_{key}_interpolated"], r[f"comfort_{key}_direct"]) for r in samples
                  if f"comfort_{key}_direct" in r and f"comfort_{key}_interpolated" in r]
         direct = sum(d for _, d in pairs)
         out[key] = {"annual_sum": float(values.sum()), "mean_per_trip": float(values.mean()),
                     "check_trips": len(pairs),
                     "check_error_percent": 100.0 * (sum(i for i, _ in pairs) - direct) / direct
-                    if pairs and direct > 0 else None}
+                    if pairs and direct > 0 else None,
+                    "by_ambient": [{"ambient_from_C": float(lo), "ambient_to_C": float(lo + COMFORT_BAND_K),
+                                    "trips": int(group.notna().sum()), "sum": float(group.sum()),
+                                    "cooling_fuel_l": float(warm.loc[group.index, "cooling_fuel_l"].sum())}
+                                   for lo, group in values.groupby(band)]}
     return out
 
 
