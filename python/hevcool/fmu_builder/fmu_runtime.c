@@ -434,12 +434,6 @@ static fmi2Status create_solver(Instance *c) {
     c->LS = SUNLinSol_Dense(c->nv, c->A, c->sun);
     if (CVodeSetLinearSolver(c->cvode, c->LS, c->A) || CVodeSetJacFn(c->cvode, jacobian))
         return fail(c, "CVODE linear solver set-up failed");
-    /* Each communication point ends a step (CVodeSetStopTime), so the step size, and with it
-     * gamma, changes every few steps; at CVODE's default (a gamma ratio off 1 by 0.3) nearly
-     * every other step refactorised the Newton matrix. Newton converges with the older matrix
-     * (measured, hot WLTC with the ThermalSystem FMU: 3352 -> 1028 factorisations, 8386 -> 9570
-     * steps; charge-balanced fuel within 1e-5, docs/cosimulation.md). */
-    CVodeSetDeltaGammaMaxLSetup(c->cvode, 1.5);
     c->inputs_changed = 0;
     return fmi2OK;
 }
