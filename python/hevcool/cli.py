@@ -33,10 +33,10 @@ _SIGNALS = Signals()
 
 
 def _fmu(name: str) -> Path:
-    from . import build
+    from . import fmu_builder
 
     try:
-        return build.build_fmu(name)[0]
+        return fmu_builder.build_fmu(name)[0]
     except Exception as exc:
         raise UserError(f"the {name} FMU could not be built: {exc}") from exc
 
