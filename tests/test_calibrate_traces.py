@@ -207,7 +207,8 @@ def test_statistics_of_a_linear_problem():
     units = [Unknown(f"t.p{i}", 1.0, 0.5, -10.0, 10.0, "1") for i in range(3)]
     st = statistics(units, np.array([2.0, 2.0, 2.0]), J, r, priors=False)
     s2 = r @ r / (m - 3)
-    expected = np.sqrt(np.diag(s2 * np.linalg.inv(J.T @ J))) * 0.5
+    assert st["residual_variance"] == pytest.approx(s2)
+    expected = np.sqrt(np.diag(max(s2, 1.0) * np.linalg.inv(J.T @ J))) * 0.5   # the stated noise is a floor
     got = [st["parameters"][u.key]["stderr"] for u in units]
     assert np.allclose(got, expected, rtol=1e-9)
     assert all(st["parameters"][u.key]["identified"] for u in units) and st["fit_warning"] is None
@@ -242,3 +243,72 @@ def test_vehicle_calibration_and_the_uncertainty_of_the_penalty(tmp_path):
     fmus = {n: str(fmu_builder.build_fmu(n)[0]) for n in ("Cabin", "ThermalSystem")}
     true_penalty = penalty((Base(fmus=tuple(sorted(fmus.items()))), TRUTH))[2]
     assert abs(p["penalty_l_per_100km"] - true_penalty) < 2.5 * p["penalty_stderr_l_per_100km"]
+
+
+def test_statistics_of_scalar_targets():
+    """Two targets and three unknowns: no residual variance (the stated sigmas as given, the normal
+    quantile), and the direction the targets leave to the prior is flagged for its parameters."""
+    from hevcool.calibration.measured.fit import Unknown, statistics
+
+    units = [Unknown(f"t.p{i}", 0.0, 1.0, -10.0, 10.0, "1") for i in range(3)]
+    J = np.array([[10.0, 0.0, 0.0], [0.0, 10.0, 10.0]])
+    st = statistics(units, np.array([1.0, 1.0, 1.0]), J, np.array([0.3, -0.2]), priors=True)
+    assert st["residual_variance"] is None and st["t_975"] == pytest.approx(1.959964, rel=1e-6)
+    expected = np.sqrt(np.diag(np.linalg.inv(J.T @ J + np.eye(3))))
+    assert np.allclose([st["parameters"][u.key]["stderr"] for u in units], expected)
+    assert st["parameters"]["t.p0"]["identified"]
+    for key in ("t.p1", "t.p2"):     # their difference is free: only the prior holds it
+        assert any("hardly constrain" in w for w in st["parameters"][key]["warnings"])
+
+
+def test_secant_jacobian_of_a_linear_map_is_exact_within_bounds():
+    from hevcool.calibration.measured.fit import secant_jacobian
+
+    A = np.array([[1.0, 2.0], [3.0, -1.0], [0.5, 0.0]])
+    x = np.array([0.2, 0.9])
+    J = secant_jacobian(x, np.array([0.5, 0.5]), np.array([-1.0, -1.0]), np.array([1.0, 1.0]),
+                        lambda xs: [A @ p for p in xs])     # the second step is clipped at its bound
+    assert np.allclose(J, A)
+
+
+def test_timing_uncertainty_weighs_down_a_jump():
+    """A sample on a 4 K step of the simulated reading (10 s sampling) gets the timing term, a
+    sample on a flat stretch keeps the sensor noise."""
+    from hevcool.calibration.measured.fit import TIMING_SHARE, sample_sigma
+
+    trace = load_data(DATA / "cabin").traces[1]          # pulldown.csv, 10 s steps, vent noise 0.5 K
+    t = trace.time_s
+    step = np.where(t >= 900.0, 4.0, 0.0) + 283.15
+    sigma = sample_sigma(trace, "vent_K", step)
+    k = int(np.searchsorted(t, 900.0))
+    assert sigma[0] == pytest.approx(0.5) and sigma[-1] == pytest.approx(0.5)
+    rate = 4.0 / 20.0     # the central difference spreads the step over the two intervals around it
+    assert sigma[k] == pytest.approx(np.hypot(0.5, rate * TIMING_SHARE * 10.0))
+
+
+PAPER = Path(__file__).parents[1] / "vehicles" / "paper-calibration"
+
+
+def test_the_paper_targets_are_a_data_folder():
+    data = load_data(PAPER)
+    (targets,) = data.traces
+    assert targets.kind == "chamber" and targets.ambient_K[0] == pytest.approx(316.15)
+    assert targets.measured["saturation_K"][0] == pytest.approx(333.15) and targets.noise["saturation_K"] == 0.5
+    assert targets.measured["pulldown_time_s"][0] == 4300.0 and targets.noise["pulldown_time_s"] == 50.0
+    assert targets.start["pulldown_level_K"] == pytest.approx(297.15)
+
+
+@pytest.mark.parametrize("edit, expected", [
+    (("sigma_s = 50.0", "sigma_s = -5"), "[pulldown] sigma_s = -5 is not a number in"),
+    (("sigma_s = 50.0", "sigma = 50.0"), "[pulldown]: unknown key(s) sigma"),
+    (("[chamber]", "[chamber]\nwind_kmh = 3"), "[chamber]: unknown key(s) wind_kmh"),
+    (("[hot_soak_saturation]", "[soak]"), "unknown table(s) soak"),
+    (("time_s = 4300.0", "time_s = \"4300\""), "[pulldown] time_s = '4300' is not a number"),
+])
+def test_bad_targets_are_one_line(tmp_path, edit, expected):
+    folder = tmp_path / "paper"
+    shutil.copytree(PAPER, folder)
+    path = folder / "targets.toml"
+    path.write_text(path.read_text().replace(*edit))
+    message = _error(folder)
+    assert str(path) in message and expected in message

@@ -402,6 +402,7 @@ def cmd_calibrate(args) -> int:
     try:
         result = calibrate(base, data, stages, workers=args.workers, priors=not args.no_priors,
                            passes=args.passes, joint=not args.no_joint, with_penalty=not args.no_penalty,
+                           intervals=args.intervals,
                            log=lambda text: print(text, file=sys.stderr, flush=True))
     except CalibrationError as exc:
         raise UserError(str(exc)) from None
@@ -409,7 +410,7 @@ def cmd_calibrate(args) -> int:
     predicted = {name: p for stage in result.pop("_predicted").values() for name, p in stage.items()}
     traces = {t.name: t for t in data.traces}
     writers = {f"{Path(name).stem}.png": (lambda path, t=traces[name], p=p: plot_trace(t, p, path))
-               for name, p in predicted.items() if p}
+               for name, p in predicted.items() if p and traces[name].kind != "chamber"}
     writers["vehicle.toml"] = lambda path: path.write_text(vehicle_toml(result, args.vehicle), encoding="utf-8")
     writers["calibration.json"] = _json_writer(result)
     _write(out, writers, last="calibration.json")
@@ -420,7 +421,8 @@ def cmd_calibrate(args) -> int:
         p = result["penalty"]
         print(f"hot-WLTC cooling penalty ({p['hot_scenario']} against {p['baseline_scenario']}): "
               f"{p['penalty_l_per_100km']:.3f} ± {p['penalty_stderr_l_per_100km']:.3f} l/100 km "
-              f"({p['penalty_percent']:.1f} ± {p['penalty_percent_stderr']:.1f} %)")
+              f"({p['penalty_percent']:.1f} ± {p['penalty_percent_stderr']:.1f} %); hot fuel "
+              f"{p['hot_l_per_100km']:.2f} ± {p['hot_stderr_l_per_100km']:.2f} l/100 km")
     print(f"wrote {out / 'vehicle.toml'}, {out / 'calibration.json'} and {len(writers) - 2} plot(s) "
           f"({result['wall_time_s']:.0f} s, {result['simulations']} simulations)")
     return 0
@@ -565,6 +567,10 @@ def build_parser() -> argparse.ArgumentParser:
                            "instead of jointly")
     calibrate.add_argument("--no-priors", action="store_true", help="fit without the weak priors")
     calibrate.add_argument("--no-penalty", action="store_true", help="skip the hot-WLTC penalty and its ±")
+    calibrate.add_argument("--intervals", choices=("auto", "secant", "linear"), default="auto",
+                           help="the Jacobian of the intervals: secant (central differences across the intervals, "
+                                "which the jumps of the traces at controller events do not dominate), linear (the "
+                                "solver's own), auto (default: secant for traces, linear for scalar targets alone)")
     calibrate.set_defaults(func=cmd_calibrate)
 
     sweep = commands.add_parser("sweep", add_help=False, help="Run a grid of climates, cycles and vehicle variants "

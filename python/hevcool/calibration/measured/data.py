@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["MeasuredDataError", "Trace", "DataSet", "load_data", "CHANNELS", "DEFAULT_NOISE"]
+__all__ = ["MeasuredDataError", "Trace", "DataSet", "load_data", "CHANNELS", "TARGET_CHANNELS", "DEFAULT_NOISE"]
 
 
 class MeasuredDataError(ValueError):
@@ -48,6 +48,8 @@ OPTIONAL = {
 #: measured channels that a simulation can be compared with -> SI name in :attr:`Trace.measured`
 CHANNELS = {"cabin_C": "cabin_K", "vent_C": "vent_K", "battery_C": "battery_K", "soc": "soc",
             "fuel_g": "fuel_kg", "compressor_W": "compressor_W"}
+#: scalar targets of targets.toml (table.key) -> SI channel of their pseudo-trace (kind ``chamber``)
+TARGET_CHANNELS = {"hot_soak_saturation.cabin_C": "saturation_K", "pulldown.time_s": "pulldown_time_s"}
 #: default sensor noise (one standard deviation, in file units) of each channel: typical
 #: thermocouples/thermistors, a BMS SoC estimate, a fuel-flow meter integrated, a power meter
 DEFAULT_NOISE = {"cabin_C": 0.3, "vent_C": 0.5, "battery_C": 0.2, "soc": 0.005, "fuel_g": 2.0,
@@ -318,16 +320,82 @@ def _sensors(path: Path, data: dict) -> tuple[dict, dict]:
     return noise, tau
 
 
+_TARGET_TABLES = {
+    "chamber": {"ambient_C": (-40.0, 60.0), "solar_W_m2": (0.0, 1500.0), "rh_percent": (0.0, 100.0)},
+    "hot_soak_saturation": {"cabin_C": (-40.0, 90.0), "sigma_C": (1e-3, 20.0)},
+    "pulldown": {"level_C": (-10.0, 60.0), "time_s": (1.0, 86400.0), "sigma_s": (1e-3, 86400.0)},
+}
+
+
+def _number(path: Path, table: str, key: str, value, lo: float, hi: float) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi:
+        raise MeasuredDataError(f"{path}: [{table}] {key} = {value!r} is not a number in {lo:g}..{hi:g}")
+    return float(value)
+
+
+def _read_targets(folder: Path) -> Trace | None:
+    """targets.toml (docs/calibration.md): scalar targets of climatic-chamber tests, as a
+    pseudo-trace of kind ``chamber`` with one sample per target (its stated sigma as the noise)."""
+    path = folder / "targets.toml"
+    if not path.is_file():
+        return None
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise MeasuredDataError(f"{path}: not valid TOML: {exc}") from None
+    unknown = set(data) - set(_TARGET_TABLES)
+    if unknown:
+        raise MeasuredDataError(f"{path}: unknown table(s) {', '.join(sorted(unknown))} "
+                                f"(known: {', '.join(_TARGET_TABLES)})")
+    values = {}
+    for table, keys in _TARGET_TABLES.items():
+        entry = data.get(table, {})
+        if not isinstance(entry, dict):
+            raise MeasuredDataError(f"{path}: [{table}] must be a table")
+        extra = set(entry) - set(keys) - {"source"}
+        if extra:
+            raise MeasuredDataError(f"{path}: [{table}]: unknown key(s) {', '.join(sorted(extra))} "
+                                    f"(known: {', '.join(keys)}, source)")
+        if entry and table != "chamber":
+            missing = [k for k in keys if k not in entry]
+            if missing:
+                raise MeasuredDataError(f"{path}: [{table}]: missing {', '.join(missing)}")
+        for key, (lo, hi) in keys.items():
+            if key in entry:
+                values[f"{table}.{key}"] = _number(path, table, key, entry[key], lo, hi)
+    missing = [k for k in _TARGET_TABLES["chamber"] if f"chamber.{k}" not in values]
+    if missing:
+        raise MeasuredDataError(f"{path}: [chamber]: missing {', '.join(missing)}")
+    if "hot_soak_saturation.cabin_C" not in values and "pulldown.time_s" not in values:
+        raise MeasuredDataError(f"{path}: no target: give [hot_soak_saturation] and/or [pulldown]")
+    measured, noise, start = {}, {}, {}
+    if "hot_soak_saturation.cabin_C" in values:
+        measured["saturation_K"] = np.array([values["hot_soak_saturation.cabin_C"] + 273.15])
+        noise["saturation_K"] = values["hot_soak_saturation.sigma_C"]
+    if "pulldown.time_s" in values:
+        measured["pulldown_time_s"] = np.array([values["pulldown.time_s"]])
+        noise["pulldown_time_s"] = values["pulldown.sigma_s"]
+        start["pulldown_level_K"] = values["pulldown.level_C"] + 273.15
+    one = lambda v: np.array([float(v)])  # noqa: E731
+    return Trace(name="targets.toml", kind="chamber", path=path, sha256=_sha256(path), time_s=np.zeros(1),
+                 ambient_K=one(values["chamber.ambient_C"] + 273.15), solar_W_m2=one(values["chamber.solar_W_m2"]),
+                 relative_humidity=one(values["chamber.rh_percent"] / 100.0), speed_mps=np.zeros(1), ac=True,
+                 measured=measured, start=start, noise=noise, tau_s={c: 0.0 for c in measured})
+
+
 def load_data(folder: str | Path) -> DataSet:
     """Read and validate every file of ``folder`` (see the module docs); MeasuredDataError on the
     first problem."""
     folder = Path(folder)
     if not folder.is_dir():
         raise MeasuredDataError(f"--data {folder}: not a folder")
-    tests, tests_hash = _read_tests(folder)
-    tests_path = folder / "tests.toml"
-    files = tests.get("files", {})
+    targets = _read_targets(folder)
     csvs = sorted(p.name for p in folder.glob("*.csv"))
+    tests_path = folder / "tests.toml"
+    if targets is not None and not csvs and not tests_path.is_file():
+        return DataSet(folder, (targets,))
+    tests, tests_hash = _read_tests(folder)
+    files = tests.get("files", {})
     for name in csvs:
         if _kind(name) is None:
             raise MeasuredDataError(f"{folder / name}: unknown file name (hot_soak.csv, pulldown.csv or drive_*.csv)")
@@ -336,8 +404,8 @@ def load_data(folder: str | Path) -> DataSet:
     for name in files:
         if name not in csvs:
             raise MeasuredDataError(f"{tests_path}: [files.\"{name}\"]: no such file in {folder}")
-    if not csvs:
-        raise MeasuredDataError(f"{folder}: no hot_soak.csv, pulldown.csv or drive_*.csv")
+    if not csvs and targets is None:
+        raise MeasuredDataError(f"{folder}: no hot_soak.csv, pulldown.csv, drive_*.csv or targets.toml")
     noise_file, tau = _sensors(tests_path, tests)
     traces = []
     for name in csvs:
@@ -377,6 +445,8 @@ def load_data(folder: str | Path) -> DataSet:
             ac=bool(cols["ac"][0]) if "ac" in cols else kind == "pulldown",
             measured=measured, start=start, noise=noise, tau_s={CHANNELS[c]: s for c, s in tau.items()},
             validation=validation))
+    if targets is not None:
+        traces.append(targets)
     if all(t.validation for t in traces):
         raise MeasuredDataError(f"{tests_path}: every file is held out for validation; nothing to calibrate on")
     return DataSet(folder, tuple(traces), tests_hash)

@@ -104,13 +104,34 @@ def _powertrain_unknowns() -> list[Unknown]:
 
 STAGES = {"cabin": _cabin_unknowns, "battery": _battery_unknowns, "powertrain": _powertrain_unknowns}
 #: the files and channels of each stage
-STAGE_CHANNELS = {"cabin": ("cabin_K", "vent_K"), "battery": ("battery_K",), "powertrain": ("fuel_kg", "soc")}
-STAGE_KINDS = {"cabin": ("hot_soak", "pulldown"), "battery": ("drive",), "powertrain": ("drive",)}
+STAGE_CHANNELS = {"cabin": ("cabin_K", "vent_K", "saturation_K", "pulldown_time_s"), "battery": ("battery_K",),
+                  "powertrain": ("fuel_kg", "soc")}
+STAGE_KINDS = {"cabin": ("hot_soak", "pulldown", "chamber"), "battery": ("drive",), "powertrain": ("drive",)}
 #: forward-difference step of the Jacobian, in prior sigmas: the solver's noise needs a finite step
 #: (0.01 sigma is within it, docs/calibration.md); fuel and SoC jump with engine starts and EMS
 #: thresholds, which a wider step of the powertrain stage averages over
 DIFF_STEP_SIGMA = 0.1
 DIFF_STEP_SIGMA_STAGE = {"powertrain": 0.3}
+
+
+#: the intervals' Jacobian (``intervals="secant"``): central differences reaching this many
+#: standard errors either side (the ci95's half-width), in SECANT_ROUNDS rounds (each with the
+#: previous round's standard errors), at least DIFF_STEP_SIGMA and at most SECANT_MAX_STEP prior
+#: sigmas. The traces jump with the controller's discrete events (docs/calibration.md, "Intervals"):
+#: a difference over the interval measures the trend across it, one of 0.1 sigma the jumps
+SECANT_REACH = 2.0
+SECANT_ROUNDS = 2
+SECANT_MAX_STEP = 1.0
+
+
+def secant_jacobian(x: np.ndarray, h: np.ndarray, lo: np.ndarray, hi: np.ndarray, residuals) -> np.ndarray:
+    """Central differences of the data residuals over ``x -+ h`` (scaled variables; clipped to
+    the bounds, the difference then over what is left); ``residuals(points)`` gives their vectors."""
+    plus = [np.minimum(x + h[j] * np.eye(len(x))[j], hi) for j in range(len(x))]
+    minus = [np.maximum(x - h[j] * np.eye(len(x))[j], lo) for j in range(len(x))]
+    rs = residuals(plus + minus)
+    n = len(x)
+    return np.column_stack([(rs[j] - rs[n + j]) / (plus[j][j] - minus[j][j]) for j in range(n)])
 
 
 def stage_spec(stage: str) -> tuple[list[Unknown], tuple[str, ...], tuple[str, ...]]:
@@ -187,12 +208,30 @@ def _fmt(p: dict) -> str:
 # --- residuals and statistics --------------------------------------------------------------------
 
 
+#: timing uncertainty of a sample, as a share of the trace's median sampling step: a reading
+#: stands for the signal within half a step either side (docs/calibration.md, "Timing")
+TIMING_SHARE = 0.5
+
+
+def sample_sigma(trace: Trace, channel: str, predicted: np.ndarray) -> np.ndarray:
+    """One standard deviation of each sample's residual, file units: the sensor noise and the
+    timing uncertainty, ``sqrt(noise² + (dy/dt · TIMING_SHARE · step)²)`` with dy/dt the simulated
+    reading's rate. Where a channel jumps (the chiller valve, a compressor limit, an engine start)
+    a shift of the event by a second or two moves the reading by much more than the noise; without
+    this term those few samples dominate the fit and make its objective jump with the parameters."""
+    if len(trace.time_s) < 2:
+        return np.full(len(trace.time_s), trace.noise[channel])
+    step = float(np.median(np.diff(trace.time_s)))
+    rate = np.gradient(predicted, trace.time_s)
+    return np.sqrt(trace.noise[channel] ** 2 + (rate * TIMING_SHARE * step) ** 2)
+
+
 def _residuals(traces: list[Trace], predicted: list[dict], channels) -> np.ndarray:
     parts = []
     for t, pred in zip(traces, predicted):
         for c in channels:
             if c in t.measured and c in pred:
-                parts.append((pred[c] - t.measured[c]) / t.noise[c])
+                parts.append((pred[c] - t.measured[c]) / sample_sigma(t, c, pred[c]))
     return np.concatenate(parts) if parts else np.zeros(0)
 
 
@@ -204,7 +243,8 @@ def trace_errors(traces: list[Trace], predicted: list[dict], channels) -> dict:
         for c in channels:
             if c in t.measured and c in pred:
                 e = pred[c] - t.measured[c]
-                scale, unit = (1000.0, "g") if c == "fuel_kg" else (1.0, {"soc": "1", "compressor_W": "W"}.get(c, "K"))
+                scale, unit = (1000.0, "g") if c == "fuel_kg" else \
+                    (1.0, {"soc": "1", "compressor_W": "W", "pulldown_time_s": "s"}.get(c, "K"))
                 row[_file_name(c)] = {"rmse": float(np.sqrt(np.mean(e ** 2)) * scale),
                                       "max_error": float(np.max(np.abs(e)) * scale), "unit": unit,
                                       "samples": int(e.size)}
@@ -213,32 +253,51 @@ def trace_errors(traces: list[Trace], predicted: list[dict], channels) -> dict:
 
 
 def _file_name(channel: str) -> str:
-    from .data import CHANNELS
+    from .data import CHANNELS, TARGET_CHANNELS
 
-    return next(f for f, si in CHANNELS.items() if si == channel)
+    return next(f for f, si in {**CHANNELS, **TARGET_CHANNELS}.items() if si == channel)
+
+
+def residual_scale(rd: np.ndarray, n: int) -> tuple[float, float, int]:
+    """(s² = Σ r²/(m - n), the scale of the intervals, degrees of freedom). The stated noise is a
+    floor: the scale is ``max(s², 1)``; with no more samples than unknowns (scalar targets) s² is
+    not defined (nan) and the scale is 1, the stated uncertainties as given."""
+    m = rd.size
+    if m <= n:
+        return float("nan"), 1.0, 0
+    s2 = float(rd @ rd) / (m - n)
+    return s2, max(s2, 1.0), m - n
 
 
 def statistics(unknowns: list[Unknown], theta: np.ndarray, Jd: np.ndarray, rd: np.ndarray, priors: bool) -> dict:
-    """Covariance, intervals, correlation and identifiability warnings (see the module docs); J in
-    the scaled variables x = (theta - prior)/sigma."""
+    """The linearised statistics: the data information ``J_dᵀJ_d / s²`` (J in the scaled variables
+    x = (theta - prior)/sigma), see :func:`information_statistics`."""
+    s2, scale, dof = residual_scale(rd, Jd.shape[1])
+    return information_statistics(unknowns, theta, Jd.T @ Jd / scale, s2, dof, rd.size, priors)
+
+
+def information_statistics(unknowns: list[Unknown], theta: np.ndarray, info_d: np.ndarray, s2: float, dof: int,
+                           samples: int, priors: bool) -> dict:
+    """Covariance, intervals, correlation and identifiability warnings (see the module docs) from
+    the data information ``info_d`` (scaled variables, positive semi-definite); ``s2`` the
+    residual variance (nan without degrees of freedom), for the report and its warning."""
     from scipy import stats
 
-    m, n = Jd.shape
-    dof = max(m - n, 1)
-    s2 = float(rd @ rd) / dof
-    info = Jd.T @ Jd / s2 + (np.eye(n) if priors else 0.0)
-    cov_x = np.linalg.pinv(info)
+    n = len(unknowns)
+    lam, V = np.linalg.eigh(0.5 * (info_d + info_d.T))
+    lam = np.maximum(lam, 0.0)
+    cov_x = (V / (lam + (1.0 if priors else 1e-12))) @ V.T
     sig = np.array([u.sigma for u in unknowns])
     cov = cov_x * np.outer(sig, sig)
     stderr = np.sqrt(np.maximum(np.diag(cov), 0.0))
     with np.errstate(invalid="ignore", divide="ignore"):
         corr = cov / np.outer(stderr, stderr)
     corr = np.nan_to_num(corr)
-    tq = float(stats.t.ppf(0.975, dof))
-    # what the data alone say: singular directions of J_d / s in prior-sigma units
-    U, sv, Vt = np.linalg.svd(Jd / math.sqrt(s2), full_matrices=False)
+    tq = float(stats.t.ppf(0.975, dof)) if dof > 0 else float(stats.norm.ppf(0.975))
+    # what the data alone say: principal directions of the data information, in prior-sigma units
+    sv = np.sqrt(lam)
     flags = {u.key: [] for u in unknowns}
-    for value, v in zip(sv, Vt):
+    for value, v in zip(sv, V.T):
         if value < 1.0:
             main = [unknowns[j].key for j in np.argsort(-np.abs(v)) if abs(v[j]) > 0.3]
             for key in main:
@@ -259,7 +318,7 @@ def statistics(unknowns: list[Unknown], theta: np.ndarray, Jd: np.ndarray, rd: n
         if theta[i] <= u.lower + 1e-6 * u.sigma or theta[i] >= u.upper - 1e-6 * u.sigma:
             flags[u.key].append(f"at its bound [{u.lower:g}, {u.upper:g}]: the interval is not valid")
     fit_warning = None
-    if s2 > 1.0 + 3.0 * math.sqrt(2.0 / dof):
+    if dof > 0 and s2 > 1.0 + 3.0 * math.sqrt(2.0 / dof):
         fit_warning = (f"the residuals are larger than the stated sensor noise (s² = {s2:.3g}, expected 1 ± "
                        f"{math.sqrt(2.0 / dof):.2g}): model error, a noise stated too small, or a fit stopped "
                        f"off its optimum; the intervals are scaled by s but may be too narrow")
@@ -270,8 +329,8 @@ def statistics(unknowns: list[Unknown], theta: np.ndarray, Jd: np.ndarray, rd: n
                          "unit": u.unit, "prior": u.prior, "prior_sigma": u.sigma, "bounds": [u.lower, u.upper],
                          "identified": not flags[u.key], "warnings": list(dict.fromkeys(flags[u.key]))}
     return {"parameters": params, "correlation": {"keys": [u.key for u in unknowns], "matrix": corr.tolist()},
-            "covariance": cov.tolist(), "residual_variance": s2, "fit_warning": fit_warning, "samples": m, "dof": dof, "t_975": tq,
-            "singular_values": sv.tolist()}
+            "covariance": cov.tolist(), "residual_variance": None if math.isnan(s2) else s2, "fit_warning": fit_warning, "samples": samples,
+            "dof": dof, "t_975": tq, "singular_values": sorted(sv.tolist(), reverse=True)}
 
 
 def _direction(v: np.ndarray, unknowns: list[Unknown]) -> str:
@@ -283,9 +342,12 @@ def _direction(v: np.ndarray, unknowns: list[Unknown]) -> str:
 
 
 def fit_stage(stage: str, data: DataSet, evaluator: Evaluator, fixed: dict, priors: bool = True,
-              start: dict | None = None, max_nfev: int = 30, log=print) -> dict:
+              start: dict | None = None, max_nfev: int = 30, intervals: str = "auto", log=print) -> dict:
     """Fit the unknowns of ``stage`` (with the earlier stages' values ``fixed``); returns the
-    statistics (:func:`statistics`), the per-trace errors and the solver's report."""
+    statistics (:func:`statistics`; with ``intervals`` "secant" from the Jacobian of
+    :func:`secant_jacobian` across the intervals; "auto": secant when a calibration file is a
+    trace, the solver's Jacobian for scalar targets alone), the per-trace errors and the solver's
+    report."""
     from scipy.optimize import least_squares
 
     unknowns, channels, _ = stage_spec(stage)
@@ -342,8 +404,20 @@ def fit_stage(stage: str, data: DataSet, evaluator: Evaluator, fixed: dict, prio
     J = jac(x)
     Jd = J[:-len(x)] if priors else J
     rd = data_residuals([x], "")[0]
+    stats = statistics(unknowns, prior + sig * x, Jd, rd, priors)
+    if intervals == "secant" or (intervals == "auto" and any(t.kind != "chamber" for t in cal)):
+        linear = {k: {"stderr": p["stderr"], "ci95": p["ci95"]} for k, p in stats["parameters"].items()}
+        steps = []
+        for round_ in range(1, SECANT_ROUNDS + 1):
+            stderr_x = np.sqrt(np.diag(np.asarray(stats["covariance"]))) / sig
+            h = np.clip(SECANT_REACH * stderr_x, DIFF_STEP_SIGMA, SECANT_MAX_STEP)
+            Jd = secant_jacobian(x, h, lo, hi, lambda xs: data_residuals(xs, f"{stage}: secants {round_}"))
+            stats = statistics(unknowns, prior + sig * x, Jd, rd, priors)
+            steps.append((sig * h).tolist())
+        stats["intervals"] = {"method": "secant", "rounds": SECANT_ROUNDS, "steps": steps, "linearised": linear}
+    else:
+        stats["intervals"] = {"method": "linearised"}
     theta = prior + sig * x
-    stats = statistics(unknowns, theta, Jd, rd, priors)
     values = {k: float(v) for k, v in zip(keys, theta)}
     final = {**fixed, **values}
     pred_cal = evaluator.run([final], cal, f"{stage}: final")[0]

@@ -4,7 +4,7 @@ The penalty is that of ``hevcool compare``: the charge-balanced WLTC fuel
 (``fuel_l_per_100km_soc_corrected``) of scenario ``paper-hot`` minus that of ``paper-baseline``
 (A/C off), both with the calibrated vehicle. Linearised: ``g_j = (P(theta + h_j e_j) - P(theta)) / h_j``
 with ``h_j`` one standard error of parameter j (forward differences, stepping back at an upper
-bound), and ``sigma_P^2 = g^T C g`` with the covariance C of the fit.
+bound), and ``sigma_P^2 = g^T C g`` with the covariance C of the fit; the same for the hot fuel.
 """
 
 from __future__ import annotations
@@ -63,10 +63,11 @@ def penalty_uncertainty(base: Base, values: dict, fitted: dict, pool=None, log=p
     results = list(pool.map(penalty, jobs)) if pool is not None else [penalty(j) for j in jobs]
     hot, baseline, p0 = results[0]
     g = np.array([(r[2] - p0) / h for r, h in zip(results[1:], steps)])
-    var = float(g @ cov @ g)
-    sigma = math.sqrt(max(var, 0.0))
+    g_hot = np.array([(r[0] - hot) / h for r, h in zip(results[1:], steps)])
+    sigma = math.sqrt(max(float(g @ cov @ g), 0.0))
     return {"cycle": CYCLE, "hot_scenario": HOT, "baseline_scenario": BASELINE, "quantity": FUEL,
-            "hot_l_per_100km": hot, "baseline_l_per_100km": baseline, "penalty_l_per_100km": p0,
+            "hot_l_per_100km": hot, "hot_stderr_l_per_100km": math.sqrt(max(float(g_hot @ cov @ g_hot), 0.0)),
+            "baseline_l_per_100km": baseline, "penalty_l_per_100km": p0,
             "penalty_stderr_l_per_100km": sigma, "penalty_percent": 100.0 * p0 / baseline,
             "penalty_percent_stderr": 100.0 * sigma / baseline,
             "gradient_l_per_100km_per_unit": dict(zip(keys, g.tolist())), "steps": dict(zip(keys, steps)),

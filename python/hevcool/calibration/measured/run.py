@@ -38,9 +38,10 @@ THERMAL = ("cabin", "battery")
 
 
 def calibrate(base: Base, data: DataSet, stages=ORDER, workers: int = 2, priors: bool = True, passes: int = 2,
-              joint: bool = True, with_penalty: bool = True, log=print, progress=None) -> dict:
+              joint: bool = True, with_penalty: bool = True, intervals: str = "auto", log=print, progress=None) -> dict:
     """Run the stages and (optionally) the penalty; returns the result of calibration.json (with
-    the predicted traces under ``_predicted`` for the plots)."""
+    the predicted traces under ``_predicted`` for the plots). ``intervals`` (auto, secant,
+    linear; :func:`.fit.fit_stage`) applies to the last pass, the earlier ones are linearised."""
     stages = [s for s in ORDER if s in stages]
     usable = [s for s in stages if stage_traces(s, data.calibration())]
     for s in stages:
@@ -54,12 +55,14 @@ def calibrate(base: Base, data: DataSet, stages=ORDER, workers: int = 2, priors:
     plan = (["joint:" + "+".join(thermal)] if joint and len(thermal) > 1 else thermal) + \
         [s for s in usable if s not in THERMAL]
     with Evaluator(base, workers, progress or progress_printer()) as ev:
-        for k in range(passes if len(plan) > 1 else 1):
+        count = passes if len(plan) > 1 else 1
+        for k in range(count):
             for s in plan:
                 log(f"stage {s} (pass {k + 1}):")
                 own = {u.key for u in stage_spec(s)[0]}
                 fixed = {key: v for key, v in values.items() if key not in own}
-                results[s] = fit_stage(s, data, ev, fixed, priors=priors, start=values, log=log)
+                results[s] = fit_stage(s, data, ev, fixed, priors=priors, start=values, log=log,
+                                       intervals=intervals if k == count - 1 else "linear")
                 values.update(results[s]["values"])
         simulations = ev.simulations
     out = {"date": datetime.date.today().isoformat(), "data": str(data.folder),
@@ -111,7 +114,8 @@ def vehicle_toml(result: dict, base_file: str | None) -> str:
                  + ("" if p["identified"] else "; NOT identified by the data (see calibration.json)"))
         vehicle = vehicle.with_values({key: _fmt(value)}, where=where)
     lines = [f"# calibrated by hevcool calibrate ({result['date']}) over {base_file or 'the paper vehicle'}",
-             f"# data: {result['data']} (tests.toml sha256 {result['tests_toml_sha256']})"]
+             f"# data: {result['data']}" + (f" (tests.toml sha256 {result['tests_toml_sha256']})"
+                                            if result["tests_toml_sha256"] else "")]
     lines += [f"#   {name} sha256 {info['sha256']}{' (validation)' if info['validation'] else ''}"
               for name, info in result["files"].items()]
     for s, r in result["stages"].items():
@@ -157,7 +161,11 @@ def plot_trace(trace, predicted: dict, path: Path) -> None:
 def summary_lines(result: dict) -> list[str]:
     lines = []
     for s, r in result["stages"].items():
-        lines.append(f"stage {s}: {r['solver']['evaluations']} evaluations, s² = {r['residual_variance']:.3g}")
+        s2 = "undefined (scalar targets)" if r["residual_variance"] is None else f"{r['residual_variance']:.3g}"
+        method = r["intervals"]["method"]
+        if method == "secant":
+            method += " differences across the intervals"
+        lines.append(f"stage {s}: {r['solver']['evaluations']} evaluations, s² = {s2}, intervals {method}")
         for key, p in r["parameters"].items():
             mark = "" if p["identified"] else "  (not identified)"
             lines.append(f"  {key:42s} {p['value']:.5g} ± {p['stderr']:.2g} {p['unit']}  "

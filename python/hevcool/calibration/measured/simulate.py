@@ -216,11 +216,38 @@ def _drive(trace: Trace, r: Resolved, instances: FMUInstances) -> dict[str, np.n
     return out
 
 
+def _chamber(trace: Trace, r: Resolved, instances: FMUInstances) -> dict[str, np.ndarray]:
+    """The scalar targets of targets.toml (the paper's Table-2 tests, as calibration/cabin.py runs
+    them): the hot soak in the chamber until saturation (parked, A/C off, empty, everything
+    starting at the chamber air; :data:`hevcool.chamber.HOT_SOAK_MARGIN_K`), then from that state
+    the system pull-down at maximum A/C over the PULLDOWN cycle; the cabin air at saturation and
+    the first time the pull-down brings it to the level (beyond the cycle: its end plus
+    :data:`hevcool.calibration.cabin.LATE_S_PER_K` per kelvin still to go, a smooth residual)."""
+    from ...chamber import HOT_SOAK_MARGIN_K, crossing_time
+    from ..cabin import LATE_S_PER_K
+
+    sim = CoSimulation("PULLDOWN", _climate_at(trace, 0.0),
+                       RunOptions(max_ac=True, soak="sun", soak_margin_K=HOT_SOAK_MARGIN_K, charge_balance=False,
+                                  tolerance=TOLERANCE),
+                       fmus=r.fmus, vehicle=r.vehicle, instances=instances)
+    start = sim.start_state(instances)
+    out = {"time_s": np.zeros(1), "saturation_K": np.array([start.cabin["T_air_start"]])}
+    if "pulldown_time_s" in trace.measured:
+        df = sim.run(start=start).timeseries.set_index("time_s")
+        level = trace.start["pulldown_level_K"]
+        t = crossing_time(df, "cabin.T_air", level)
+        if math.isnan(t):
+            t = float(df.index[-1]) + LATE_S_PER_K * (float(df["cabin.T_air"].iloc[-1]) - level)
+        out["pulldown_time_s"] = np.array([t])
+    return out
+
+
 def simulate(base: Base, overrides: dict, trace: Trace, instances: FMUInstances) -> dict[str, np.ndarray]:
     """The simulated channels (SI) of ``trace`` with parameters ``overrides``, on the simulator's
-    time grid (``time_s`` from 0)."""
+    time grid (``time_s`` from 0); for the scalar targets (kind ``chamber``) one value each."""
     r = resolve(base, overrides)
-    return _soak(trace, r, instances) if trace.kind == "hot_soak" else _drive(trace, r, instances)
+    run = {"hot_soak": _soak, "chamber": _chamber}.get(trace.kind, _drive)
+    return run(trace, r, instances)
 
 
 def lag(time_s: np.ndarray, values: np.ndarray, tau_s: float) -> np.ndarray:
