@@ -156,14 +156,12 @@ def test_cli_bad_data_is_one_line(folder, capsys):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="the linearised ci95 is too narrow along the trade-off of glass and "
-                   "interior absorption since the issue-23 physics: k_sol_glass 0.425 +- 0.007 against a truth "
-                   "of 0.46 at the noise level (s2 0.91); needs profile-likelihood or sampled intervals "
-                   "(docs/calibration.md)")
 def test_cabin_recovery_from_synthetic_traces(tmp_path, capsys):
     """The cabin stage, on a 2 h soak and a 25 min pull-down made with known cabin parameters
-    (noise and sensor lag), recovers every parameter it reports as identified within its ci95,
-    and writes a vehicle file that calibrate itself accepts as --vehicle."""
+    (noise and sensor lag), recovers every parameter it reports as identified within its ci95
+    (the secant intervals; the solver's linearised ones missed k_sol_glass, docs/calibration.md),
+    and writes a vehicle file that calibrate itself accepts as --vehicle. About 3-7 min on two
+    workers."""
     from hevcool.cli import main
     from hevcool.vehicle import load_vehicle_file
 
@@ -172,6 +170,7 @@ def test_cabin_recovery_from_synthetic_traces(tmp_path, capsys):
                  "--stages", "cabin"]) == 0
     result = json.loads((out / "calibration.json").read_text())
     params = result["stages"]["cabin"]["parameters"]
+    assert result["stages"]["cabin"]["intervals"]["method"] == "secant"
     identified = [k for k, p in params.items() if p["identified"]]
     assert len(identified) >= 3, params
     for key in identified:
@@ -312,3 +311,28 @@ def test_bad_targets_are_one_line(tmp_path, edit, expected):
     path.write_text(path.read_text().replace(*edit))
     message = _error(folder)
     assert str(path) in message and expected in message
+
+
+@pytest.mark.slow
+def test_the_paper_calibration_is_a_case_of_calibrate(tmp_path):
+    """calibrate on vehicles/paper-calibration (the paper's two Table-2 targets with their stated
+    sigmas) meets both targets within two sigmas, finds the shipped cabin values (data/cabin.toml,
+    fitted to the same targets by calibration/cabin.py) within its ci95, and warns that two
+    targets leave directions of the five unknowns to the priors. About 5-15 min on two workers."""
+    from hevcool.chamber import load_cabin_data
+    from hevcool.cli import main
+
+    out = tmp_path / "out"
+    assert main(["calibrate", "--data", str(PAPER), "--out", str(out), "--no-penalty"]) == 0
+    result = json.loads((out / "calibration.json").read_text())
+    stage = result["stages"]["cabin"]
+    assert stage["intervals"]["method"] == "linearised" and stage["residual_variance"] is None
+    fits = stage["calibration_files"]["targets.toml"]
+    assert fits["hot_soak_saturation.cabin_C"]["max_error"] < 2 * 0.5
+    assert fits["pulldown.time_s"]["max_error"] < 2 * 50.0
+    shipped = load_cabin_data()["parameters"]
+    for key, p in stage["parameters"].items():
+        lo, hi = p["ci95"]
+        assert lo <= shipped[key.split(".", 1)[1]]["value"] <= hi, (key, p)
+    assert sum(not p["identified"] for p in stage["parameters"].values()) >= 3
+    assert any("hardly constrain" in w for w in result["warnings"])
