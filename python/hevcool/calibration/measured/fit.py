@@ -18,17 +18,18 @@ channels (in a drive also its cabin air): the covariance then holds the stages' 
 The residual of a sample is (simulated sensor reading - measurement) / sensor noise (tests.toml);
 the simulated reading passes the sensor's lag and is interpolated to the measurement time. Weak
 priors add ``(theta - prior) / sigma`` (Tikhonov, as calibration/cabin.py) unless ``priors=False``.
+The sensor noise of a sample is widened by its timing uncertainty (:func:`sample_sigma`).
 ``scipy.optimize.least_squares`` (trust region, bounded) works on ``x = (theta - prior)/sigma``;
-the Jacobian is forward differences of ``0.01 sigma``, whose simulations run in parallel
-(:class:`Evaluator`, a process pool).
+the Jacobian is forward differences of :data:`DIFF_STEP_SIGMA`, whose simulations run in
+parallel (:class:`Evaluator`, a process pool).
 
-Statistics at the optimum, with ``J_d`` the Jacobian of the data rows, ``J_p`` that of the prior
-rows and ``s^2 = sum(r_d^2)/(m - n)``: ``C = (J_d^T J_d / s^2 + J_p^T J_p)^-1`` (without priors
-``s^2 (J_d^T J_d)^-1``); ``stderr = sqrt(diag C)``, ``ci95 = value -+ t_{0.975, m-n} stderr``.
-A parameter is flagged *not identified* when the data alone leave it nearly free: its direction
-carries a singular value of ``J_d/s`` below 1 (the data say less than the prior does), it
-correlates with another beyond |0.95|, its stderr exceeds its value or its prior sigma, or it
-ends on a bound.
+Statistics at the optimum, with ``J_d`` the Jacobian of the data rows (for traces the secant one
+of :func:`secant_jacobian`, across the intervals) and ``s^2 = sum(r_d^2)/(m - n)`` floored at 1
+(:func:`residual_scale`): ``C = (J_d^T J_d / s^2 + I)^-1`` (without priors ``s^2 (J_d^T J_d)^-1``);
+``stderr = sqrt(diag C)``, ``ci95 = value -+ t_{0.975, m-n} stderr``. A parameter is flagged *not
+identified* when the data alone leave it nearly free: its direction carries an eigenvalue of
+``J_d^T J_d / s^2`` below 1 (the data say less than the prior does), it correlates with another
+beyond |0.95|, its stderr exceeds its value or 0.7 prior sigma, or it ends on a bound.
 """
 
 from __future__ import annotations
@@ -117,7 +118,7 @@ DIFF_STEP_SIGMA_STAGE = {"powertrain": 0.3}
 #: the intervals' Jacobian (``intervals="secant"``): central differences reaching this many
 #: standard errors either side (the ci95's half-width), in SECANT_ROUNDS rounds (each with the
 #: previous round's standard errors), at least DIFF_STEP_SIGMA and at most SECANT_MAX_STEP prior
-#: sigmas. The traces jump with the controller's discrete events (docs/calibration.md, "Intervals"):
+#: sigmas. The traces jump with the controller's discrete events (docs/calibration.md, Statistics):
 #: a difference over the interval measures the trend across it, one of 0.1 sigma the jumps
 SECANT_REACH = 2.0
 SECANT_ROUNDS = 2
@@ -209,7 +210,7 @@ def _fmt(p: dict) -> str:
 
 
 #: timing uncertainty of a sample, as a share of the trace's median sampling step: a reading
-#: stands for the signal within half a step either side (docs/calibration.md, "Timing")
+#: stands for the signal within half a step either side (docs/calibration.md, Statistics)
 TIMING_SHARE = 0.5
 
 
@@ -270,21 +271,13 @@ def residual_scale(rd: np.ndarray, n: int) -> tuple[float, float, int]:
 
 
 def statistics(unknowns: list[Unknown], theta: np.ndarray, Jd: np.ndarray, rd: np.ndarray, priors: bool) -> dict:
-    """The linearised statistics: the data information ``J_dᵀJ_d / s²`` (J in the scaled variables
-    x = (theta - prior)/sigma), see :func:`information_statistics`."""
-    s2, scale, dof = residual_scale(rd, Jd.shape[1])
-    return information_statistics(unknowns, theta, Jd.T @ Jd / scale, s2, dof, rd.size, priors)
-
-
-def information_statistics(unknowns: list[Unknown], theta: np.ndarray, info_d: np.ndarray, s2: float, dof: int,
-                           samples: int, priors: bool) -> dict:
     """Covariance, intervals, correlation and identifiability warnings (see the module docs) from
-    the data information ``info_d`` (scaled variables, positive semi-definite); ``s2`` the
-    residual variance (nan without degrees of freedom), for the report and its warning."""
+    the data Jacobian ``Jd`` (scaled variables x = (theta - prior)/sigma) and residuals ``rd``."""
     from scipy import stats
 
     n = len(unknowns)
-    lam, V = np.linalg.eigh(0.5 * (info_d + info_d.T))
+    s2, scale, dof = residual_scale(rd, n)
+    lam, V = np.linalg.eigh(Jd.T @ Jd / scale)
     lam = np.maximum(lam, 0.0)
     cov_x = (V / (lam + (1.0 if priors else 1e-12))) @ V.T
     sig = np.array([u.sigma for u in unknowns])
@@ -329,7 +322,7 @@ def information_statistics(unknowns: list[Unknown], theta: np.ndarray, info_d: n
                          "unit": u.unit, "prior": u.prior, "prior_sigma": u.sigma, "bounds": [u.lower, u.upper],
                          "identified": not flags[u.key], "warnings": list(dict.fromkeys(flags[u.key]))}
     return {"parameters": params, "correlation": {"keys": [u.key for u in unknowns], "matrix": corr.tolist()},
-            "covariance": cov.tolist(), "residual_variance": None if math.isnan(s2) else s2, "fit_warning": fit_warning, "samples": samples,
+            "covariance": cov.tolist(), "residual_variance": None if math.isnan(s2) else s2, "fit_warning": fit_warning, "samples": int(rd.size),
             "dof": dof, "t_975": tq, "singular_values": sorted(sv.tolist(), reverse=True)}
 
 
