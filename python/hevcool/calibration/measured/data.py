@@ -376,10 +376,10 @@ def _read_targets(folder: Path) -> Trace | None:
         measured["pulldown_time_s"] = np.array([values["pulldown.time_s"]])
         noise["pulldown_time_s"] = values["pulldown.sigma_s"]
         start["pulldown_level_K"] = values["pulldown.level_C"] + 273.15
-    one = lambda v: np.array([float(v)])  # noqa: E731
     return Trace(name="targets.toml", kind="chamber", path=path, sha256=_sha256(path), time_s=np.zeros(1),
-                 ambient_K=one(values["chamber.ambient_C"] + 273.15), solar_W_m2=one(values["chamber.solar_W_m2"]),
-                 relative_humidity=one(values["chamber.rh_percent"] / 100.0), speed_mps=np.zeros(1), ac=True,
+                 ambient_K=np.array([values["chamber.ambient_C"] + 273.15]),
+                 solar_W_m2=np.array([values["chamber.solar_W_m2"]]),
+                 relative_humidity=np.array([values["chamber.rh_percent"] / 100.0]), speed_mps=np.zeros(1), ac=True,
                  measured=measured, start=start, noise=noise, tau_s={c: 0.0 for c in measured})
 
 

@@ -404,7 +404,7 @@ def fit_stage(stage: str, data: DataSet, evaluator: Evaluator, fixed: dict, prio
         for round_ in range(1, SECANT_ROUNDS + 1):
             stderr_x = np.sqrt(np.diag(np.asarray(stats["covariance"]))) / sig
             h = np.clip(SECANT_REACH * stderr_x, DIFF_STEP_SIGMA, SECANT_MAX_STEP)
-            Jd = secant_jacobian(x, h, lo, hi, lambda xs: data_residuals(xs, f"{stage}: secants {round_}"))
+            Jd = secant_jacobian(x, h, lo, hi, lambda xs, r=round_: data_residuals(xs, f"{stage}: secants {r}"))
             stats = statistics(unknowns, prior + sig * x, Jd, rd, priors)
             steps.append((sig * h).tolist())
         stats["intervals"] = {"method": "secant", "rounds": SECANT_ROUNDS, "steps": steps, "linearised": linear}
