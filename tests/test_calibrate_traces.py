@@ -160,7 +160,7 @@ def test_cabin_recovery_from_synthetic_traces(tmp_path, capsys):
     """The cabin stage, on a 2 h soak and a 25 min pull-down made with known cabin parameters
     (noise and sensor lag), recovers every parameter it reports as identified within its ci95
     (the secant intervals; the solver's linearised ones missed k_sol_glass, docs/calibration.md),
-    and writes a vehicle file that calibrate itself accepts as --vehicle. 142 simulations: 7 min
+    and writes a vehicle file that calibrate itself accepts as --vehicle. 142 simulations: 6-7 min
     on two workers of the shared two-core machine at a load of 10-13."""
     from hevcool.cli import main
     from hevcool.vehicle import load_vehicle_file
@@ -319,7 +319,7 @@ def test_the_paper_calibration_is_a_case_of_calibrate(tmp_path):
     sigmas) meets both targets within two sigmas, finds the shipped cabin values (data/cabin.toml,
     fitted to the same targets by calibration/cabin.py) within its ci95, and warns that two
     targets leave directions of the five unknowns to the priors. About 70 simulations of 5 s CPU
-    each: 19 min on two workers of the shared two-core machine at a load of 15."""
+    each: 9-19 min on two workers of the shared two-core machine (load 8-15)."""
     from hevcool.chamber import load_cabin_data
     from hevcool.cli import main
 
