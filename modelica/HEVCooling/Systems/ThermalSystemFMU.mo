@@ -84,7 +84,10 @@ model ThermalSystemFMU
 
   replaceable model Circuit = HEVCooling.Refrigeration.RefrigerationFMU
     "Refrigeration circuit (its refrigerant)";
+  // the side pressures as states: omc's Co-Simulation export differentiates the outputs and reduces
+  // the index; with its own choice of states its FMU does not initialise (docs/openmodelica.md)
   Circuit refrigeration(
+    p_h(stateSelect=StateSelect.prefer), p_l(stateSelect=StateSelect.prefer),
     n_comp=n_comp, txv1_open=txv1_open, txv2_open=txv2_open, m_flow_blower=m_flow_blower,
     T_air_in=T_evap_blower_out, X_air_in=X_evap_in, v_veh=v_veh, T_amb=T_amb, fan_speed=fan_speed_applied,
     T_clnt_in=cooling.T_to_chiller, m_flow_clnt=cooling.m_flow, T_vent_set=T_vent_set,
