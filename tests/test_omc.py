@@ -42,18 +42,12 @@ def omc_fmus():
     return get
 
 
-#: every FMU with a reference trace; those whose omc FMU cannot run its scenario yet are skipped
-#: with the reason
-WITH_TRACE = [pytest.param(n, marks=pytest.mark.skip(reason=omc_scenarios.PENDING[n]))
-              if n in omc_scenarios.PENDING else n for n in sorted(fmu_builder.FMUS)]
-
-
 @pytest.mark.parametrize("name", sorted(fmu_builder.FMUS))
 def test_omc_fmu_validates(omc_fmus, name):
     assert validate_fmu(str(omc_fmus(name))) == []
 
 
-@pytest.mark.parametrize("name", WITH_TRACE)
+@pytest.mark.parametrize("name", sorted(omc_scenarios.scenarios()))
 def test_omc_fmu_reproduces_its_reference_trace(omc_fmus, name):
     """The committed trace is what omc gives for today's sources (else regenerate it with
     make_omc_reference.py): the same build of the same sources runs the same arithmetic."""

@@ -141,9 +141,8 @@ def test_every_output_is_compared_and_can_fail(scenarios, name):
         assert tol < 0.01 * np.ptp(ref[var].to_numpy()), var
 
 
-def test_every_fmu_has_a_reference_from_openmodelica_or_is_pending(scenarios):
-    assert set(TOLERANCES) | set(omc_scenarios.PENDING) == set(scenarios)
-    assert not set(TOLERANCES) & set(omc_scenarios.PENDING)
+def test_every_scenario_has_a_reference_from_openmodelica(scenarios):
+    assert set(TOLERANCES) == set(scenarios)
     for name in TOLERANCES:
         head = [ln for ln in make_omc_reference.reference_path(name).read_text().splitlines() if ln.startswith("#")]
         assert "built by OpenModelica" in head[0]

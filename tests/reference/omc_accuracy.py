@@ -8,7 +8,8 @@ Per output variable it prints the largest error over the scenario of
 * pymoca as tested (tolerance 1e-10, 1 s communication step) and
 * the committed omc trace (``omc_<NAME>.csv``),
 both against pymoca at 1e-10 and a 0.1 s step, and the variable's range. For an FMU with a
-refrigerant charge (``m_charge``) it also prints how far each compiler's FMU lets it drift.
+refrigerant charge (a circuit's ``m_charge``, ThermalSystem's ``charge``) it also prints how far
+each compiler's FMU lets it drift.
 """
 
 from __future__ import annotations
@@ -47,15 +48,21 @@ def errors(name: str, fmu: Path) -> None:
               f"{np.ptp(converged[var].to_numpy()):9.3g}  {e_omc.idxmax()}")
 
 
+#: the refrigerant charge: of a circuit FMU, of the thermal system
+CHARGE_VARIABLES = ("m_charge", "charge")
+
+
 def charge_drift(name: str, fmu: Path) -> None:
-    if "m_charge" not in {v.name for v in read_model_description(str(fmu)).modelVariables}:
+    names = {v.name for v in read_model_description(str(fmu)).modelVariables}
+    charge = next((var for var in CHARGE_VARIABLES if var in names), None)
+    if charge is None:
         return
-    scenario = dataclasses.replace(omc_scenarios.scenarios()[name], outputs=("m_charge",), record_s=10)
+    scenario = dataclasses.replace(omc_scenarios.scenarios()[name], outputs=(charge,), record_s=10)
     runs = [("pymoca", fmu, omc_scenarios.PYMOCA_STEP_S, {"tolerance": TOLERANCE})]
     if omc_available():  # run as make_omc_reference.py runs it
         runs.append(("omc", fmu_builder.build_fmu(name, tool="omc")[0], make_omc_reference.STEP_S, {}))
     for label, path, step_s, options in runs:
-        m = omc_scenarios.run(path, scenario, step_s, **options)["m_charge"].to_numpy()
+        m = omc_scenarios.run(path, scenario, step_s, **options)[charge].to_numpy()
         print(f"  charge ({label}): {m[0]:.6f} kg at the start, largest drift {np.abs(m - m[0]).max():.2e} kg")
 
 

@@ -30,14 +30,6 @@ KMH = 1 / 3.6
 PYMOCA_TOLERANCE = 1e-10
 PYMOCA_STEP_S = 1.0
 
-#: FMUs whose omc FMU does not run its scenario yet, so that they have no reference trace: why
-PENDING = {
-    "ThermalSystem": "omc v1.26.9 builds it, but its FMU fails to initialise: the side pressures come "
-                     "back as 0 from omc's first solve after initialisation, which makes the next torn "
-                     "system singular (\"Solving non-linear system 1276 failed at time=0\"; "
-                     "docs/openmodelica.md)",
-}
-
 
 @dataclasses.dataclass(frozen=True)
 class Scenario:
