@@ -108,6 +108,30 @@ TOLERANCES: dict[str, dict[str, float]] = {
         "m_flow_comp": 2e-5,       # 6.3e-09 / 8.5e-06 kg/s
         "fill_receiver": 2e-3,     # 3.4e-08 / 6.6e-04
     },
+    # hot WLTC inputs; the side pressures are omc's states (stateSelect in ThermalSystemFMU), so
+    # its charge drifts as in the circuits; largest errors at the compressor start (12-22 s) and at
+    # the switchings (about 1500 s)
+    "ThermalSystem": {
+        "T_air_off": 2e-2,          # 1.5e-06 / 5.6e-03 K
+        "X_air_off": 6e-6,          # 7.7e-10 / 2.8e-06
+        "Q_flow_evap_sens": 2e0,    # 2.2e-04 / 8.1e-01 W
+        "Q_flow_evap_lat": 2e0,     # 2.7e-04 / 9.7e-01 W
+        "Q_flow_chiller": 1e0,      # 4.6e-05 / 4.7e-01 W
+        "Q_flow_cond": 2e1,         # 7.6e-05 / 6.7e+00 W
+        "P_comp_shaft": 5e0,        # 5.7e-04 / 2.1e+00 W
+        "E_comp_el": 3e1,           # 1.3e-04 / 1.3e+01 J
+        "p_suction": 3e3,           # 3.4e-01 / 1.2e+03 Pa
+        "p_discharge": 1e3,         # 3.6e-02 / 4.8e+02 Pa
+        "T_discharge": 5e-1,        # 1.6e-05 / 2.0e-01 K
+        "superheat_evap": 5e-2,     # 4.8e-06 / 2.3e-02 K
+        "superheat_chiller": 2e-2,  # 2.2e-06 / 9.2e-03 K
+        "T_evap": 2e-2,             # 1.5e-06 / 5.6e-03 K
+        "T_chiller": 3e-3,          # 1.2e-07 / 1.3e-03 K
+        "T_batt": 5e-3,             # 2.0e-09 / 2.3e-03 K
+        "T_clnt_in": 2e-3,          # 2.6e-08 / 6.5e-04 K
+        "T_clnt_out": 4e-3,         # 6.8e-09 / 1.6e-03 K
+        "m_flow_comp": 3e-4,        # 3.3e-08 / 1.2e-04 kg/s
+    },
 }
 
 
