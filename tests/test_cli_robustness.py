@@ -418,3 +418,29 @@ def test_sweep_refuses_a_vehicle_value_before_any_case_runs(tmp_path):
     assert run.stderr.strip().startswith("hevcool sweep: error: --vehicle vehicle.test_mass_kg=-5: ")
     assert "test_mass_kg = -5.0: must be >= 500" in run.stderr
     assert not (tmp_path / "s" / "cases").exists()
+
+
+def test_a_signal_whose_raise_was_swallowed_still_stops_the_command():
+    """Python ignores an exception raised in a weakref callback (the import system's module locks
+    run one), so the handler's Interrupted can vanish while the command imports; a nested
+    installation keeps the signal and the next check stops (before: the run went on to exit 0)."""
+    import weakref
+
+    from hevcool.interrupts import Interrupted, Signals
+
+    signals = Signals()
+    with signals.installed():
+        class Target:
+            pass
+
+        handler = signal.getsignal(signal.SIGTERM)
+        target = Target()
+        kept = weakref.ref(target, lambda ref: handler(signal.SIGTERM, None))  # noqa: F841
+        del target                       # the callback's Interrupted is printed and ignored
+        assert signals.received == signal.SIGTERM
+        with signals.installed():
+            with pytest.raises(Interrupted) as caught:
+                signals.check()
+    assert caught.value.exit_code == 143
+    with signals.installed():            # a new outermost installation starts afresh
+        signals.check()

@@ -632,16 +632,19 @@ def _main(argv: list) -> int:
     if argv[:1] == ["sweep"]:
         from .sweep import main as sweep_main
 
+        _SIGNALS.check()  # a signal whose raise was swallowed during the imports
         return sweep_main(argv[1:])
     if argv[:1] == ["annual"]:
         from .annual.cli import main as annual_main
 
+        _SIGNALS.check()
         return annual_main(argv[1:])
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         with _SIGNALS.installed(), warnings.catch_warnings():
             warnings.showwarning = _show_warning
+            _SIGNALS.check()  # a signal whose raise was swallowed during the imports
             return args.func(args)
     except Interrupted as exc:
         if args.debug:

@@ -40,6 +40,7 @@ class Signals:
     def __init__(self):
         self.received: int | None = None
         self.deferring = False
+        self._depth = 0  # nested installations: the outermost one starts afresh
 
     def _handler(self, signum, frame) -> None:
         first = self.received is None
@@ -50,12 +51,18 @@ class Signals:
 
     @contextlib.contextmanager
     def installed(self):
-        """Handle SIGINT and SIGTERM (main thread only) until the block ends."""
-        self.received = None
+        """Handle SIGINT and SIGTERM (main thread only) until the block ends. A nested
+        installation keeps a signal already received: the raise of its handler can be swallowed
+        (Python ignores an exception raised in a weakref callback or a finaliser, e.g. in the
+        import system's module locks), and the next :meth:`check` still stops."""
+        if self._depth == 0:
+            self.received = None
+        self._depth += 1
         previous = {s: signal.signal(s, self._handler) for s in STOP_SIGNALS}
         try:
             yield self
         finally:
+            self._depth -= 1
             for s, handler in previous.items():
                 signal.signal(s, handler)
 
