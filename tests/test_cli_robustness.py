@@ -420,7 +420,7 @@ def test_sweep_refuses_a_vehicle_value_before_any_case_runs(tmp_path):
     assert not (tmp_path / "s" / "cases").exists()
 
 
-def test_a_signal_whose_raise_was_swallowed_still_stops_the_command():
+def test_a_signal_whose_raise_was_swallowed_still_stops_the_command(capsys):
     """Python ignores an exception raised in a weakref callback (the import system's module locks
     run one), so the handler's Interrupted can vanish while the command imports; a nested
     installation keeps the signal and the next check stops (before: the run went on to exit 0)."""
@@ -442,5 +442,6 @@ def test_a_signal_whose_raise_was_swallowed_still_stops_the_command():
             with pytest.raises(Interrupted) as caught:
                 signals.check()
     assert caught.value.exit_code == 143
+    assert "Traceback" not in capsys.readouterr().err   # no "Exception ignored" report for it
     with signals.installed():            # a new outermost installation starts afresh
         signals.check()

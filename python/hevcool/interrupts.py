@@ -11,7 +11,9 @@ command stopped this way is ``128 + signum``: 130 for SIGINT, 143 for SIGTERM.
 from __future__ import annotations
 
 import contextlib
+import functools
 import signal
+import sys
 
 __all__ = ["Interrupted", "Signals"]
 
@@ -32,6 +34,13 @@ class Interrupted(KeyboardInterrupt):
     @property
     def exit_code(self) -> int:
         return 128 + self.signum
+
+
+def _quiet_interrupt(previous_hook, unraisable) -> None:
+    """An Interrupted that Python could not raise is kept in :attr:`Signals.received`: no
+    "Exception ignored" traceback for it; anything else goes to the previous hook."""
+    if not isinstance(unraisable.exc_value, Interrupted):
+        previous_hook(unraisable)
 
 
 class Signals:
@@ -59,10 +68,13 @@ class Signals:
             self.received = None
         self._depth += 1
         previous = {s: signal.signal(s, self._handler) for s in STOP_SIGNALS}
+        previous_hook = sys.unraisablehook
+        sys.unraisablehook = functools.partial(_quiet_interrupt, previous_hook)
         try:
             yield self
         finally:
             self._depth -= 1
+            sys.unraisablehook = previous_hook
             for s, handler in previous.items():
                 signal.signal(s, handler)
 
