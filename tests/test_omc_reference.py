@@ -73,64 +73,64 @@ TOLERANCES: dict[str, dict[str, float]] = {
     # instead of the side charges: its charge drifts by 4.9e-5 kg of 0.85 kg (pymoca: 1e-14 kg).
     # Largest errors at the compressor start (21 s) and the switchings (701, 1303, 1503 s).
     "Refrigeration": {
-        "T_air_off": 4e-3,         # 2.9e-07 / 1.7e-03 K
-        "T_clnt_out": 2e-3,        # 4.0e-07 / 5.1e-04 K
-        "T_cond_air_off": 3e-3,    # 9.5e-08 / 1.2e-03 K
-        "p_suc": 8e1,              # 7.9e-02 / 3.6e+01 Pa
-        "p_dis": 2e2,              # 1.5e-02 / 7.2e+01 Pa
-        "P_shaft": 3e-1,           # 1.5e-04 / 1.0e-01 W
-        "Q_evap": 1e0,             # 9.5e-05 / 4.9e-01 W
-        "Q_chiller": 4e-1,         # 1.5e-04 / 1.9e-01 W
-        "Q_cond": 3e0,             # 8.8e-05 / 1.3e+00 W
-        "SH_evap": 3e-3,           # 5.6e-06 / 1.4e-03 K
-        "SH_chiller": 8e-3,        # 1.0e-04 / 3.6e-03 K
-        "SC": 2e-3,                # 1.2e-06 / 8.5e-04 K
-        "T_evap": 4e-3,            # 2.9e-07 / 1.7e-03 K
-        "T_dis": 5e-2,             # 6.9e-06 / 2.0e-02 K
-        "m_flow_comp": 1e-4,       # 9.1e-09 / 4.6e-05 kg/s
-        "fill_receiver": 7e-4,     # 2.7e-08 / 3.2e-04
+        "T_air_off": 2e-3,         # 4.3e-07 / 6.8e-04 K
+        "T_clnt_out": 2e-3,        # 7.0e-07 / 5.9e-04 K
+        "T_cond_air_off": 4e-3,    # 7.6e-08 / 1.9e-03 K
+        "p_suc": 8e1,              # 6.6e-02 / 3.5e+01 Pa
+        "p_dis": 3e2,              # 3.7e-02 / 1.3e+02 Pa
+        "P_shaft": 3e-1,           # 1.2e-04 / 1.4e-01 W
+        "Q_evap": 5e-1,            # 1.2e-04 / 2.4e-01 W
+        "Q_chiller": 5e-1,         # 2.6e-04 / 2.2e-01 W
+        "Q_cond": 5e0,             # 7.2e-05 / 2.0e+00 W
+        "SH_evap": 5e-3,           # 4.7e-06 / 2.0e-03 K
+        "SH_chiller": 6e-3,        # 8.3e-05 / 2.8e-03 K
+        "SC": 7e-3,                # 9.6e-07 / 3.5e-03 K
+        "T_evap": 2e-3,            # 4.3e-07 / 6.8e-04 K
+        "T_dis": 5e-2,             # 6.3e-06 / 2.4e-02 K
+        "m_flow_comp": 8e-5,       # 7.6e-09 / 3.7e-05 kg/s
+        "fill_receiver": 4e-4,     # 2.2e-08 / 1.9e-04
     },
     "Refrigeration_R1234yf": {
-        "T_air_off": 9e-4,         # 5.2e-07 / 4.0e-04 K
-        "T_clnt_out": 6e-4,        # 4.2e-07 / 2.9e-04 K
-        "T_cond_air_off": 3e-3,    # 6.8e-08 / 1.1e-03 K
-        "p_suc": 3e1,              # 6.3e-03 / 1.5e+01 Pa
-        "p_dis": 2e3,              # 6.5e-03 / 5.1e+02 Pa
-        "P_shaft": 5e-1,           # 2.9e-05 / 2.1e-01 W
-        "Q_evap": 2e-1,            # 1.6e-04 / 5.5e-02 W
-        "Q_chiller": 3e-1,         # 1.5e-04 / 1.1e-01 W
-        "Q_cond": 3e0,             # 6.2e-05 / 1.3e+00 W
-        "SH_evap": 3e-3,           # 8.0e-07 / 1.5e-03 K
-        "SH_chiller": 2e-2,        # 1.6e-06 / 6.3e-03 K
-        "SC": 4e-2,                # 1.3e-07 / 1.8e-02 K
-        "T_evap": 9e-4,            # 5.2e-07 / 4.0e-04 K
-        "T_dis": 3e-2,             # 1.3e-06 / 1.3e-02 K
-        "m_flow_comp": 2e-5,       # 6.3e-09 / 8.5e-06 kg/s
-        "fill_receiver": 2e-3,     # 3.4e-08 / 6.6e-04
+        "T_air_off": 2e-3,         # 2.7e-07 / 5.1e-04 K
+        "T_clnt_out": 6e-4,        # 6.0e-07 / 2.9e-04 K
+        "T_cond_air_off": 2e-3,    # 9.9e-08 / 9.0e-04 K
+        "p_suc": 4e1,              # 6.2e-03 / 1.7e+01 Pa
+        "p_dis": 5e2,              # 1.6e-02 / 2.4e+02 Pa
+        "P_shaft": 3e-1,           # 1.9e-05 / 1.0e-01 W
+        "Q_evap": 3e-1,            # 7.8e-05 / 1.3e-01 W
+        "Q_chiller": 3e-1,         # 2.2e-04 / 1.1e-01 W
+        "Q_cond": 2e0,             # 7.6e-05 / 9.9e-01 W
+        "SH_evap": 3e-3,           # 3.3e-07 / 1.5e-03 K
+        "SH_chiller": 8e-3,        # 1.5e-06 / 3.8e-03 K
+        "SC": 2e-2,                # 3.8e-07 / 8.5e-03 K
+        "T_evap": 2e-3,            # 2.7e-07 / 5.1e-04 K
+        "T_dis": 2e-2,             # 2.0e-06 / 6.2e-03 K
+        "m_flow_comp": 2e-5,       # 6.9e-09 / 6.3e-06 kg/s
+        "fill_receiver": 8e-4,     # 7.7e-08 / 3.8e-04
     },
     # hot WLTC inputs; the side pressures are omc's states (stateSelect in ThermalSystemFMU), so
     # its charge drifts as in the circuits; largest errors at the compressor start (12-22 s) and at
     # the switchings (about 1500 s)
     "ThermalSystem": {
-        "T_air_off": 2e-2,          # 1.5e-06 / 5.6e-03 K
-        "X_air_off": 6e-6,          # 7.7e-10 / 2.8e-06
-        "Q_flow_evap_sens": 2e0,    # 2.2e-04 / 8.1e-01 W
-        "Q_flow_evap_lat": 2e0,     # 2.7e-04 / 9.7e-01 W
-        "Q_flow_chiller": 1e0,      # 4.6e-05 / 4.7e-01 W
-        "Q_flow_cond": 2e1,         # 7.6e-05 / 6.7e+00 W
-        "P_comp_shaft": 5e0,        # 5.7e-04 / 2.1e+00 W
-        "E_comp_el": 3e1,           # 1.3e-04 / 1.3e+01 J
-        "p_suction": 3e3,           # 3.4e-01 / 1.2e+03 Pa
-        "p_discharge": 1e3,         # 3.6e-02 / 4.8e+02 Pa
-        "T_discharge": 5e-1,        # 1.6e-05 / 2.0e-01 K
-        "superheat_evap": 5e-2,     # 4.8e-06 / 2.3e-02 K
-        "superheat_chiller": 2e-2,  # 2.2e-06 / 9.2e-03 K
-        "T_evap": 2e-2,             # 1.5e-06 / 5.6e-03 K
-        "T_chiller": 3e-3,          # 1.2e-07 / 1.3e-03 K
-        "T_batt": 5e-3,             # 2.0e-09 / 2.3e-03 K
-        "T_clnt_in": 2e-3,          # 2.6e-08 / 6.5e-04 K
-        "T_clnt_out": 4e-3,         # 6.8e-09 / 1.6e-03 K
-        "m_flow_comp": 3e-4,        # 3.3e-08 / 1.2e-04 kg/s
+        "T_air_off": 2e-2,         # 4.3e-07 / 5.2e-03 K
+        "X_air_off": 6e-6,         # 3.6e-10 / 2.6e-06
+        "Q_flow_evap_sens": 2e0,   # 6.2e-05 / 7.5e-01 W
+        "Q_flow_evap_lat": 2e0,    # 1.2e-04 / 9.1e-01 W
+        "Q_flow_chiller": 5e-1,    # 6.6e-05 / 2.4e-01 W
+        "Q_flow_cond": 2e1,        # 8.1e-05 / 6.7e+00 W
+        "P_comp_shaft": 4e0,       # 1.2e-04 / 2.0e+00 W
+        "E_comp_el": 3e1,          # 1.5e-04 / 1.5e+01 J
+        "p_suction": 3e3,          # 7.0e-02 / 1.2e+03 Pa
+        "p_discharge": 1e3,        # 1.1e-02 / 4.9e+02 Pa
+        "T_discharge": 2e-1,       # 7.9e-06 / 9.6e-02 K
+        "superheat_evap": 4e-2,    # 1.6e-06 / 1.8e-02 K
+        "superheat_chiller": 2e-2, # 5.3e-07 / 8.5e-03 K
+        "T_evap": 2e-2,            # 4.3e-07 / 5.2e-03 K
+        "T_chiller": 2e-3,         # 1.8e-07 / 8.9e-04 K
+        "T_batt": 5e-3,            # 1.5e-08 / 2.4e-03 K
+        "T_clnt_in": 2e-3,         # 1.6e-08 / 8.5e-04 K
+        "T_clnt_out": 4e-3,        # 1.2e-08 / 1.7e-03 K
+        "m_flow_comp": 3e-4,       # 6.8e-09 / 1.1e-04 kg/s
     },
 }
 
