@@ -20,7 +20,7 @@ def test_report_has_paper_ratios_targets_and_the_machine(monkeypatch, tmp_path, 
     def full_model():
         calls.append("full model WLTC hot")
         time.sleep(0.06)
-        return type("Run", (), {"summary": {"fuel_l_per_100km_soc_corrected": 7.51283 * 1.001}})()
+        return type("Run", (), {"summary": {"fuel_l_per_100km_soc_corrected": 7.517936 * 1.001}})()
 
     fake = {"powertrain WLTC": scenario("powertrain WLTC", 0.0),
             "full model WLTC hot": full_model,
@@ -43,7 +43,7 @@ def test_report_has_paper_ratios_targets_and_the_machine(monkeypatch, tmp_path, 
     assert two["speed_up_vs_1_worker"] == r["sweep 4 x NEDC, 1 worker"]["wall_time_s"] / two["wall_time_s"]
     printed = capsys.readouterr().out
     assert "full model WLTC hot" in printed and "target <= 0.05 s: NOT met" in printed
-    assert "fuel 7.5203 l/100 km (+0.100 %: CHANGED)" in printed
+    assert "fuel 7.5255 l/100 km (+0.100 %: CHANGED)" in printed
     assert [line for line in printed.splitlines() if line.startswith("powertrain WLTC")][0].endswith("s: met")
 
 

@@ -36,14 +36,15 @@ TARGETS_S = {
     "full model WLTC hot, charge-balanced": 0.7,
     "annual default, 2 workers": 120.0,
 }
-#: SoC-corrected fuel (l/100 km) of the full-model scenarios before issue 20's speed levers
-#: (main 7912bf8, 2026-12-22): every lever must keep the results within 0.05 % of these
+#: SoC-corrected fuel (l/100 km) of the full-model scenarios with today's physics and none of issue
+#: 20's speed levers adopted (main c114a2a, 2026-12-22; measured before at 7912bf8, before the
+#: suction line at rest of issue 19): a lever must keep the results within 0.05 % of these
 FUEL_REFERENCE_L_PER_100KM = {
-    "full model NEDC mild": 6.132524,
-    "full model NEDC hot": 7.604962,
-    "full model WLTC mild": 6.670642,
-    "full model WLTC hot": 7.51283,
-    "full model WLTC hot, charge-balanced": 7.528137,
+    "full model NEDC mild": 6.133038,
+    "full model NEDC hot": 7.604769,
+    "full model WLTC mild": 6.670646,
+    "full model WLTC hot": 7.517936,
+    "full model WLTC hot, charge-balanced": 7.527849,
 }
 FUEL_TOLERANCE = 5e-4
 #: Issue 20: the whole ``hevcool run`` command at most this multiple of its own simulation time
