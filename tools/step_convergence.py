@@ -27,15 +27,13 @@ def main() -> None:
     scenario = get_scenario("paper-hot")
     rows = []
     for dt in STEPS_S:
-        fuel = {}
-        for ac in (True, False):
-            options = RunOptions(**{**scenario.options_kwargs(), "ac": ac}, dt_s=dt, tolerance=args.tolerance,
-                                 charge_balance=False, initial_soc=args.initial_soc)
-            s = CoSimulation("WLTC", Climate(**scenario.climate_kwargs()), options).run().summary
-            fuel[ac] = s["fuel_l_per_100km_soc_corrected"]
-            if ac:
-                comp = s["compressor_electric_kWh"]
-        rows.append((dt, fuel[True], fuel[False], fuel[True] - fuel[False], comp))
+        on, off = (CoSimulation("WLTC", Climate(**scenario.climate_kwargs()),
+                                RunOptions(**{**scenario.options_kwargs(), "ac": ac}, dt_s=dt,
+                                           tolerance=args.tolerance, charge_balance=False,
+                                           initial_soc=args.initial_soc)).run().summary
+                   for ac in (True, False))
+        fuel_on, fuel_off = on["fuel_l_per_100km_soc_corrected"], off["fuel_l_per_100km_soc_corrected"]
+        rows.append((dt, fuel_on, fuel_off, fuel_on - fuel_off, on["compressor_electric_kWh"]))
     fine = rows[-1][1:]
     print(f"{'step s':>7} {'A/C l/100km':>12} {'vs finest':>10} {'A/C off':>9} {'vs finest':>10} "
           f"{'cooling':>8} {'vs finest':>10} {'compr. kWh':>11} {'vs finest':>10}")
