@@ -93,6 +93,17 @@ def test_fahrenheit(folder):
     assert "drive_nedc.csv: row 3, column ambient_C" in msg and "°F" in msg and "30.0 °C" in msg
 
 
+@pytest.mark.parametrize("column, value, expected", [
+    ("battery_C", "308.15", "308.15 °C is outside -40..65 °C; it looks like kelvin (35.0 °C)"),
+    ("soc", "62", "62 is outside 0..1; it looks like percent, give a fraction 0..1"),
+    ("solar_W_m2", "-20", "-20 W/m² is outside 0..1500 W/m²"),
+])
+def test_value_outside_its_range(folder, column, value, expected):
+    _edit(folder / "drive_wltc.csv", 4, column, value)
+    msg = _error(folder)
+    assert f"drive_wltc.csv: row 4, column {column}: {expected}" in msg
+
+
 def test_speed_in_mps_where_kmh_expected(folder):
     path = folder / "drive_wltc.csv"
     lines = path.read_text().splitlines()

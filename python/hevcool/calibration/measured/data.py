@@ -180,15 +180,33 @@ def _columns(path: Path, header: list[str], rows: list[list[str]]) -> dict[str, 
     return cols
 
 
-def _check_range(path, cols: dict, name: str, lo: float, hi: float, unit: str) -> None:
-    """MeasuredDataError naming the first row of column ``name`` (if the file has it) outside lo..hi."""
+def _check_range(path, cols: dict, name: str, lo: float, hi: float, unit: str, hint=None) -> None:
+    """MeasuredDataError naming the first row of column ``name`` (if the file has it) outside lo..hi;
+    ``hint(value)`` adds what the value looks like (a unit slip)."""
     if name not in cols:
         return
     x = cols[name]
     bad = (x < lo) | (x > hi)
     if np.any(bad):
         k = _first(bad)
-        raise MeasuredDataError(f"{path}: row {k + 1}, column {name}: {x[k]:g} {unit} is outside {lo:g}..{hi:g} {unit}")
+        u = f" {unit}" if unit else ""
+        raise MeasuredDataError(f"{path}: row {k + 1}, column {name}: {x[k]:g}{u} is outside {lo:g}..{hi:g}{u}"
+                                f"{hint(x[k]) if hint else ''}")
+
+
+def _temperature_hint(lo: float, hi: float):
+    """What an out-of-range °C value looks like: kelvin, or °F that would be in range."""
+    def hint(v: float) -> str:
+        if v > 200.0:
+            return f"; it looks like kelvin ({v - 273.15:.1f} °C)"
+        if v > hi and lo <= (v - 32.0) / 1.8 <= hi:
+            return f"; it looks like °F ({(v - 32) / 1.8:.1f} °C)"
+        return ""
+    return hint
+
+
+def _soc_hint(q: float) -> str:
+    return "; it looks like percent, give a fraction 0..1" if 1.0 < q <= 100.0 else ""
 
 
 def _first(mask: np.ndarray) -> int:
@@ -208,18 +226,7 @@ def _check_values(path: Path, kind: str, cols: dict[str, np.ndarray]) -> None:
         raise MeasuredDataError(f"{path}: row {k + 2}, column time_s: gap of {dt[k]:g} s after {t[k]:g} s "
                                 f"(the median step is {median:g} s; fill or split the file)")
     for c, (lo, hi) in _TEMPERATURE_RANGE.items():
-        if c not in cols:
-            continue
-        v = cols[c]
-        bad = (v < lo) | (v > hi)
-        if np.any(bad):
-            k = _first(bad)
-            hint = ""
-            if v[k] > hi and lo <= (v[k] - 32.0) / 1.8 <= hi:
-                hint = f"; it looks like °F ({(v[k] - 32) / 1.8:.1f} °C)"
-            if v[k] > 200.0:
-                hint = f"; it looks like kelvin ({v[k] - 273.15:.1f} °C)"
-            raise MeasuredDataError(f"{path}: row {k + 1}, column {c}: {v[k]:g} °C is outside {lo:g}..{hi:g} °C{hint}")
+        _check_range(path, cols, c, lo, hi, "°C", _temperature_hint(lo, hi))
     if "cabin_C" in cols and "ambient_C" in cols and kind != "drive":
         # a °F cabin column in a file whose ambient is in °C: every value 'hot' by the same factor
         v, a = cols["cabin_C"], cols["ambient_C"]
@@ -233,12 +240,7 @@ def _check_values(path: Path, kind: str, cols: dict[str, np.ndarray]) -> None:
         if np.all(h <= 1.0) and np.any(h > 0.0):
             raise MeasuredDataError(f"{path}: row 1, column rh_percent: every value is at most 1 ({h.max():g}); "
                                     f"it looks like a fraction, give percent (0..100)")
-    if "soc" in cols:
-        q = cols["soc"]
-        if np.any((q < 0.0) | (q > 1.0)):
-            k = _first((q < 0.0) | (q > 1.0))
-            hint = "; it looks like percent, give a fraction 0..1" if 1.0 < q[k] <= 100.0 else ""
-            raise MeasuredDataError(f"{path}: row {k + 1}, column soc: {q[k]:g} is outside 0..1{hint}")
+    _check_range(path, cols, "soc", 0.0, 1.0, "", _soc_hint)
     if "ac" in cols:
         a = cols["ac"]
         if np.any((a != 0.0) & (a != 1.0)):
