@@ -170,9 +170,10 @@ class Vehicle:
         """Parameters of the thermal-system FMU (refrigeration circuit and battery loop), SI."""
         hvac = {k: v for k, v in self.thermal["hvac"].items() if k != "refrigerant"}
         b = self.powertrain.battery
-        return {**{f"refrigeration.{k}": float(v) for k, v in hvac.items()},
-                **{f"cooling.{k}": float(v) for k, v in self.thermal["battery_thermal"].items()},
-                "cooling.n_cells": float(b.cells_in_series * b.cells_in_parallel)}
+        circuit, loop = THERMAL_TABLES["hvac"].prefix, THERMAL_TABLES["battery_thermal"].prefix
+        return {**{f"{circuit}{k}": float(v) for k, v in hvac.items()},
+                **{f"{loop}{k}": float(v) for k, v in self.thermal["battery_thermal"].items()},
+                f"{loop}n_cells": float(b.cells_in_series * b.cells_in_parallel)}
 
     @functools.cached_property
     def controller_params(self) -> ControllerParams:
