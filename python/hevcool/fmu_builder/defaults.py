@@ -62,19 +62,26 @@ class Value:
 _REFRIGERATION = Table("refrigeration.toml", "parameters")
 _CIRCUIT = Table("refrigeration.toml", "parameters", prefix="refrigeration.", exclude=frozenset({"T_wall_start"}))
 _R1234YF_CHARGE = "start.charge_R1234yf"
+_BATTERY = Table("battery.toml", "parameters")
+#: the battery loop of the thermal-system FMUs: without the battery FMU's own ideal chiller (the
+#: refrigeration circuit's chiller takes its place) and the start values the top level passes on
+_LOOP = Table("battery.toml", "parameters", prefix="cooling.", exclude=frozenset({
+    "V_chiller", "C_wall_chiller", "T_chiller_min", "dT_chiller_fade", "T_chiller_start",
+    "T_batt_start", "T_supply_start", "T_return_start", "T_tank_start"}))
 
 #: model class -> the data-file values that become its defaults, in order (later ones win)
 MODEL_DEFAULTS: dict[str, tuple[Table | Value, ...]] = {
     "HEVCooling.Cabin.CabinFMU": (Table("cabin.toml", "parameters"),),
+    "HEVCooling.Battery.BatteryFMU": (_BATTERY,),
     "HEVCooling.Refrigeration.RefrigerationFMU": (_REFRIGERATION,),
     "HEVCooling.Refrigeration.RefrigerationFMU_R1234yf": (
         _REFRIGERATION, Value("refrigeration.toml", _R1234YF_CHARGE, "m_charge_start")),
     "HEVCooling.Refrigeration.Validation.RatingPoints": (
         Table("refrigeration.toml", "parameters", declared_only=True),
         Table("refrigeration.toml", "calibration.rig")),
-    "HEVCooling.Systems.ThermalSystemFMU": (_CIRCUIT,),
+    "HEVCooling.Systems.ThermalSystemFMU": (_CIRCUIT, _LOOP),
     "HEVCooling.Systems.ThermalSystemFMU_R1234yf": (
-        _CIRCUIT, Value("refrigeration.toml", _R1234YF_CHARGE, "refrigeration.m_charge_start")),
+        _CIRCUIT, Value("refrigeration.toml", _R1234YF_CHARGE, "refrigeration.m_charge_start"), _LOOP),
 }
 
 
