@@ -251,21 +251,39 @@ def test_a_broken_fmu_is_an_error_naming_the_file(fmus, tmp_path):
         FMUModel(fmu)
 
 
-def test_a_variable_missing_from_the_fmu_names_the_file(fmus, tmp_path):
-    """An FMU older than the code that uses it (here: T_amb renamed)."""
-    fmu = tmp_path / "RC.fmu"
-    with zipfile.ZipFile(fmus["RCNetwork"]) as old, zipfile.ZipFile(fmu, "w") as new:
+def _rename_T_amb(source, fmu):
+    """Write ``source`` to ``fmu`` with its input T_amb renamed T_ambient in the modelDescription."""
+    with zipfile.ZipFile(source) as old, zipfile.ZipFile(fmu, "w") as new:
         for item in old.infolist():
             data = old.read(item)
             if item.filename == "modelDescription.xml":
                 data = data.replace(b'name="T_amb"', b'name="T_ambient"')
             new.writestr(item, data)
+
+
+def test_a_variable_missing_from_the_fmu_names_the_file(fmus, tmp_path):
+    """An FMU older than the code that uses it (here: T_amb renamed)."""
+    fmu = tmp_path / "RC.fmu"
+    _rename_T_amb(fmus["RCNetwork"], fmu)
     with FMUModel(fmu) as model:
         for access in (lambda: model.units["T_amb"], lambda: model.set({"T_amb": 300.0})):
             with pytest.raises(UnknownVariableError) as error:
                 access()
             assert str(error.value).startswith("RC.fmu has no variable 'T_amb'; did you mean ") and "T_ambient" in str(error.value)
             assert f"{fmu} is out of date: run `make build-fmus`" in str(error.value)
+
+
+def test_the_model_description_is_parsed_once_per_file_content(fmus, tmp_path):
+    """Instances of one FMU file share its parsed modelDescription; the file rewritten at the same
+    path with other content is parsed afresh."""
+    fmu = tmp_path / "RC.fmu"
+    shutil.copy(fmus["RCNetwork"], fmu)
+    with FMUModel(fmu) as a, FMUModel(fmu) as b:
+        assert a.model_description is b.model_description
+    _rename_T_amb(fmus["RCNetwork"], fmu)
+    with FMUModel(fmu) as c:
+        assert c.model_description is not a.model_description
+        assert "T_ambient" in c.variables and "T_amb" not in c.variables
 
 
 def test_omc_missing_is_a_one_line_error(monkeypatch, tmp_path):

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import ctypes
 import difflib
+import hashlib
+import io
 import itertools
 import math
 import numbers
@@ -55,6 +57,9 @@ _REBUILD = "run `make build-fmus` to rebuild it"
 _LOGS: dict[str, list[str]] = {}
 _instance_counter = itertools.count(1)
 _CALLBACKS = None
+#: parsed modelDescription.xml by resolved FMU path: (SHA-256 of the file, fmpy's ModelDescription);
+#: see :func:`_model_description`
+_DESCRIPTIONS: dict[Path, tuple[str, object]] = {}
 
 
 def _log_message(env, instance, status, category, message):
@@ -75,6 +80,22 @@ def _callbacks():
         addLoggerProxy(ctypes.byref(callbacks))
         _CALLBACKS = callbacks
     return _CALLBACKS
+
+
+def _model_description(path: Path):
+    """fmpy's parse of the modelDescription.xml of the FMU file ``path``, parsed once per process
+    and file content (keyed by the resolved path and the file's SHA-256: a rebuilt FMU is parsed
+    afresh, and replaces the old entry). The description is shared by every instance of that
+    file and read-only: nothing in hevcool changes it."""
+    data = path.read_bytes()
+    digest = hashlib.sha256(data).hexdigest()
+    key = path.resolve()
+    kept = _DESCRIPTIONS.get(key)
+    if kept is not None and kept[0] == digest:
+        return kept[1]
+    md = read_model_description(io.BytesIO(data))
+    _DESCRIPTIONS[key] = (digest, md)
+    return md
 
 
 class FMUError(RuntimeError):
@@ -139,7 +160,8 @@ class FMUModel:
         if not self.path.is_file():
             raise FileNotFoundError(f"FMU {self.path} does not exist: run `make build-fmus`")
         try:
-            self.model_description = read_model_description(str(self.path))
+            #: fmpy's ModelDescription, shared by the instances of this file: read-only
+            self.model_description = _model_description(self.path)
         except _ARCHIVE_ERRORS as exc:
             raise BrokenFMUError(self.path, f"{type(exc).__name__}: {exc}") from None
         except Exception as exc:  # fmpy's own complaints about the modelDescription.xml
