@@ -156,6 +156,30 @@ def test_out_of_range_input_is_an_fmu_error_naming_the_variable(fmus):
             model.set({"T_amb": -5.0})
 
 
+def test_prepared_variables_are_set_and_read_by_position(fmus):
+    """Variables prepared once are set and read by position as set() and get() do by name; a bad
+    value names its variable, and an FMU error reports the inputs set that way."""
+    with FMUModel(fmus["RCNetwork"]) as model:
+        model.initialize()
+        inputs, outputs = model.prepare(["T_amb"], allowed=("input",)), model.prepare(["T1", "Q_amb"])
+        assert model.prepare(("T1", "Q_amb")) is outputs
+        inputs.set([310.0])
+        for _ in range(100):
+            model.step(1.0)
+        T1, Q_amb = outputs.get()
+        t = np.arange(0.0, 101.0)
+        assert abs(T1 - rc_exact(t, np.full_like(t, 310.0))[-1]) < 1e-3
+        assert [T1, Q_amb] == model.get(["T1", "Q_amb"]).tolist()
+        with pytest.raises(ValueError, match="T_amb = nan at t = 100 s is not finite"):
+            inputs.set([float("nan")])
+        with pytest.raises(TypeError, match="T_amb = None at t = 100 s is not a number"):
+            inputs.set([None])
+        with pytest.raises(KeyError, match="T1 is an output, not an input"):
+            model.prepare(["T1"], allowed=("input",))
+        with pytest.raises(FMUError, match=r"T_amb = -5 is outside its range.*\(last inputs: T_amb=-5\)"):
+            inputs.set([-5.0])
+
+
 def test_several_instances_in_one_process(fmus):
     a = FMUModel(fmus["RCNetwork"], parameters={"C1": 250.0})
     b = FMUModel(fmus["RCNetwork"])

@@ -29,6 +29,7 @@ import dataclasses
 import math
 import numbers
 import time
+from collections import namedtuple
 from collections.abc import Callable
 from pathlib import Path
 
@@ -73,8 +74,15 @@ CABIN_OUTPUTS = (
     "Q_flow_amb_wall", "Q_flow_vent_sen", "Q_flow_vent_lat", "Q_flow_duct", "Q_flow_leak_sen",
     "Q_flow_leak_lat", "Q_flow_pas_sen", "Q_flow_pas_lat", "m_flow_cond", "Q_flow_cond",
 )
-#: energies the thermal system integrates, booked per step as mean powers
-_ENERGIES = ("E_comp_el", "E_blower_el", "E_pump_el", "E_fan_el", "E_batt_cabin")
+#: the outputs of one step, by name (read by value references prepared once, :meth:`FMUModel.prepare`)
+ThermalOutputs = namedtuple("ThermalOutputs", THERMAL_OUTPUTS)
+CabinOutputs = namedtuple("CabinOutputs", CABIN_OUTPUTS)
+#: the thermal system FMU's inputs at each step
+ThermalInputs = namedtuple("ThermalInputs", (
+    "n_comp", "txv1_open", "txv2_open", "m_flow_blower", "T_evap_in", "X_evap_in", "v_veh", "T_amb", "Q_gen",
+    "T_cabin_int", "pump_on", "fan_speed", "m_flow_air_engine", "T_vent_set"))
+#: the cabin FMU's inputs that change during a drive
+CabinStepInputs = namedtuple("CabinStepInputs", ("v_veh", "m_flow_vent", "T_vent", "W_vent", "Q_flow_batt", "f_fresh"))
 _SPEED = STEP_FIELDS.index("vehicle_speed_mps")
 _JOULE = STEP_FIELDS.index("battery_joule_heat_W")
 _FUEL_POWER = STEP_FIELDS.index("fuel_power_W")
@@ -559,10 +567,15 @@ class CoSimulation:
         rows_thermal, rows_cabin, rows_pt, rows_ctl = [], [], [], []
         error = None
         try:
+            set_thermal, read_thermal = thermal.prepare(ThermalInputs._fields, ("input",)).set, \
+                thermal.prepare(THERMAL_OUTPUTS).get
+            set_cabin, read_cabin = cabin.prepare(CabinStepInputs._fields, ("input",)).set, \
+                cabin.prepare(CABIN_OUTPUTS).get
+            target_mps = cycle.speed_mps.tolist()
             cabin.initialize(cabin_inputs)
-            cabin_out = dict(zip(CABIN_OUTPUTS, cabin.get(CABIN_OUTPUTS)))
-            thermal.initialize(self._thermal_inputs(controller, None, cabin_out, cycle.speed_mps[0], 0.0, 0.0, True))
-            thermal_out = dict(zip(THERMAL_OUTPUTS, thermal.get(THERMAL_OUTPUTS)))
+            cabin_out = CabinOutputs._make(read_cabin())
+            thermal.initialize(self._thermal_inputs(controller, None, cabin_out, target_mps[0], 0.0, 0.0, True)._asdict())
+            thermal_out = ThermalOutputs._make(read_thermal())
             q_joule, radiator_air = 0.0, 0.0
             every = self._control_every
             energy_rule = controller.params.energy_rule  # the previous powertrain step at step k
@@ -570,33 +583,36 @@ class CoSimulation:
                 decide = k % every == 0
                 if decide:  # the controller's sample instants; its commands are held in between
                     command = controller.step(
-                        dt * every, cabin_out["T_air"], thermal_out["T_batt"], thermal_out["T_evap"],
-                        thermal_out["T_chiller"], p_discharge_Pa=thermal_out["p_discharge"],
-                        T_discharge_K=thermal_out["T_discharge"], T_fin_K=thermal_out["T_evap_fin"],
-                        T_ambient_K=c.ambient_K, **(powertrain_state(rows_pt[-1]) if energy_rule and rows_pt else {}))
-                v_now = float(cycle.speed_mps[k]) if k == 0 else rows_pt[-1][_SPEED]
-                energies_before = [thermal_out[name] for name in _ENERGIES]
-                thermal_in = self._thermal_inputs(controller, command, cabin_out, v_now, q_joule, radiator_air, decide)
-                thermal.set(thermal_in, allowed=("input",))
+                        dt * every, cabin_out.T_air, thermal_out.T_batt, thermal_out.T_evap, thermal_out.T_chiller,
+                        p_discharge_Pa=thermal_out.p_discharge, T_discharge_K=thermal_out.T_discharge,
+                        T_fin_K=thermal_out.T_evap_fin, T_ambient_K=c.ambient_K,
+                        **(powertrain_state(rows_pt[-1]) if energy_rule and rows_pt else {}))
+                v_now = target_mps[0] if k == 0 else rows_pt[-1][_SPEED]
+                inputs = self._thermal_inputs(controller, command, cabin_out, v_now, q_joule, radiator_air, decide)
+                set_thermal(inputs)
                 thermal.step(dt)
-                thermal_out = dict(zip(THERMAL_OUTPUTS, thermal.get(THERMAL_OUTPUTS)))
-                p_comp, p_blower, p_pump, p_fan, q_batt_cabin = (
-                    (thermal_out[name] - before) / dt for name, before in zip(_ENERGIES, energies_before))
-                cabin.set({"v_veh": v_now, "m_flow_vent": thermal_out["m_flow_vent"],
-                           "T_vent": thermal_out["T_air_off"], "W_vent": thermal_out["X_air_off"],
-                           "Q_flow_batt": -q_batt_cabin, "f_fresh": self._fresh_share}, allowed=("input",))
+                before, thermal_out = thermal_out, ThermalOutputs._make(read_thermal())
+                # the mean electric powers and the battery-cabin heat over the step, from the FMU's integrals
+                p_comp = (thermal_out.E_comp_el - before.E_comp_el) / dt
+                p_blower = (thermal_out.E_blower_el - before.E_blower_el) / dt
+                p_pump = (thermal_out.E_pump_el - before.E_pump_el) / dt
+                p_fan = (thermal_out.E_fan_el - before.E_fan_el) / dt
+                q_batt_cabin = (thermal_out.E_batt_cabin - before.E_batt_cabin) / dt
+                set_cabin(CabinStepInputs(v_veh=v_now, m_flow_vent=thermal_out.m_flow_vent,
+                                          T_vent=thermal_out.T_air_off, W_vent=thermal_out.X_air_off,
+                                          Q_flow_batt=-q_batt_cabin, f_fresh=self._fresh_share))
                 cabin.step(dt)
-                cabin_out = dict(zip(CABIN_OUTPUTS, cabin.get(CABIN_OUTPUTS)))
-                step = powertrain.step_tuple(float(cycle.speed_mps[k + 1]), dt, thermal_out["T_batt"],
+                cabin_out = CabinOutputs._make(read_cabin())
+                step = powertrain.step_tuple(target_mps[k + 1], dt, thermal_out.T_batt,
                                              max(p_comp, 0.0), max(p_blower + p_pump + p_fan, 0.0))
                 q_joule = step[_JOULE]
                 radiator_air = controller.engine_cooling_air(step[_FUEL_POWER], c.ambient_K, dt)
                 rows_pt.append(step)
-                rows_thermal.append([thermal_out[name] for name in THERMAL_OUTPUTS])
-                rows_cabin.append([cabin_out[name] for name in CABIN_OUTPUTS] + [-q_batt_cabin])
+                rows_thermal.append(thermal_out)
+                rows_cabin.append((*cabin_out, -q_batt_cabin))
                 rows_ctl.append((command.compressor_speed_rad_s, float(command.txv1_open), float(command.txv2_open),
                                  float(command.pump_on), command.blower_mass_flow_kg_s, command.fan_speed,
-                                 thermal_in["m_flow_air_engine"], command.T_vent_set_K, float(command.dehumidifying),
+                                 inputs.m_flow_air_engine, command.T_vent_set_K, float(command.dehumidifying),
                                  1.0 - self._fresh_share, command.state.value, command.compressor_limit))
                 if progress is not None:
                     progress(k + 1, n)
@@ -609,20 +625,20 @@ class CoSimulation:
             raise RunError(f"the run stopped at t = {t_fail:g} s: {error}", result) from error
         return result
 
-    def _thermal_inputs(self, controller: ThermalController, command, cabin_out: dict, v_mps: float,
-                        q_joule_W: float, radiator_air_kg_s: float, decide: bool) -> dict[str, float]:
+    def _thermal_inputs(self, controller: ThermalController, command, cabin_out: CabinOutputs, v_mps: float,
+                        q_joule_W: float, radiator_air_kg_s: float, decide: bool) -> ThermalInputs:
         """The thermal-system FMU's inputs; at a controller instant (``decide``) the climate
         control chooses the intake, in between the held intake mixes the present cabin air."""
         c = self.climate
         if decide:
-            source = controller.air_source(cabin_out["T_air"], cabin_out["W_air"], c.ambient_K, cabin_out["W_amb"],
-                                           cabin_out["x_CO2"], self.options.dt_s * self._control_every)
+            source = controller.air_source(cabin_out.T_air, cabin_out.W_air, c.ambient_K, cabin_out.W_amb,
+                                           cabin_out.x_CO2, self.options.dt_s * self._control_every)
             #: fresh-air share of the vent stream (its CO2 is the ambient one), held between decisions
             self._fresh_share = 1.0 - source.recirculation_fraction
             T_in, W_in = source.T_K, source.W
         else:
-            T_in, W_in = evaporator_inlet_air(cabin_out["T_air"], cabin_out["W_air"], c.ambient_K,
-                                              cabin_out["W_amb"], 1.0 - self._fresh_share)
+            T_in, W_in = evaporator_inlet_air(cabin_out.T_air, cabin_out.W_air, c.ambient_K,
+                                              cabin_out.W_amb, 1.0 - self._fresh_share)
         if command is None:  # initialisation: everything off
             speed, txv1, txv2, pump, blower, fan = self.controller_params.compressor_speed_off, 0.0, 0.0, 1.0, \
                 self.controller_params.blower_mass_flow_min, 0.0
@@ -631,10 +647,10 @@ class CoSimulation:
             speed, txv1, txv2 = command.compressor_speed_rad_s, float(command.txv1_open), float(command.txv2_open)
             pump, blower, fan = float(command.pump_on), command.blower_mass_flow_kg_s, command.fan_speed
             vent = command.T_vent_set_K
-        return {"n_comp": speed, "txv1_open": txv1, "txv2_open": txv2, "m_flow_blower": blower,
-                "T_evap_in": T_in, "X_evap_in": W_in, "v_veh": v_mps, "T_amb": c.ambient_K,
-                "Q_gen": q_joule_W, "T_cabin_int": cabin_out["T_int_low"], "pump_on": pump, "fan_speed": fan,
-                "m_flow_air_engine": radiator_air_kg_s, "T_vent_set": vent}
+        return ThermalInputs(n_comp=speed, txv1_open=txv1, txv2_open=txv2, m_flow_blower=blower,
+                             T_evap_in=T_in, X_evap_in=W_in, v_veh=v_mps, T_amb=c.ambient_K,
+                             Q_gen=q_joule_W, T_cabin_int=cabin_out.T_int_low, pump_on=pump, fan_speed=fan,
+                             m_flow_air_engine=radiator_air_kg_s, T_vent_set=vent)
 
     def _result(self, rows_pt, rows_thermal, rows_cabin, rows_ctl, soc0, start, wall, units, complete) -> RunResult:
         m = len(rows_pt)

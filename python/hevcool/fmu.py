@@ -6,7 +6,9 @@
 ...     cabin.get(["T_air"])
 
 Value references and the ctypes buffers for each set of names are cached, so a step costs a few
-foreign calls. Every failure of the FMU is raised as :class:`FMUError`, which names the FMU, the
+foreign calls. A master that sets and reads the same variables at every step prepares them once
+(:meth:`FMUModel.prepare`) and passes plain sequences of numbers in their order, with no names
+to look up per step. Every failure of the FMU is raised as :class:`FMUError`, which names the FMU, the
 simulation time, the last inputs and the FMU's own log messages; an FMU file that is damaged, or
 lacks a variable asked for, is an error that names the file and says to rebuild it. Real, Boolean
 and Integer variables are set and read as numbers (a Boolean as 0/1 or False/True).
@@ -25,7 +27,7 @@ import os
 import shutil
 import zipfile
 import zlib
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -44,7 +46,8 @@ from fmpy.fmi2 import (
 )
 from fmpy import calloc, free
 
-__all__ = ["BrokenFMUError", "FMUError", "FMUInstances", "FMUModel", "UnknownVariableError", "simulate"]
+__all__ = ["BrokenFMUError", "FMUError", "FMUInstances", "FMUModel", "PreparedVariables", "UnknownVariableError",
+           "simulate"]
 
 #: what reading a damaged FMU archive raises
 _ARCHIVE_ERRORS = (zipfile.BadZipFile, zlib.error, EOFError, OSError, KeyError, ValueError)
@@ -177,8 +180,7 @@ class FMUModel:
         self.time = float(start_time)
         self._last_inputs = self._start_inputs()
         self._log: list[str] = []
-        self._buffers: dict[tuple[str, ...], tuple] = {}
-        self._checked: set[tuple] = set()  # (names, allowed) already validated by _check_names
+        self._prepared: dict[tuple, PreparedVariables] = {}  # by (names, allowed)
         self._instance_id = f"{self.name}#{next(_instance_counter)}"
         self._fmu = None
         self._unzipdir = None
@@ -207,7 +209,7 @@ class FMUModel:
         if self._fmu is None:
             raise FMUError(self.path.name, action, self.time, self._last_inputs, ["the instance is closed"])
 
-    # -- names and buffers -----------------------------------------------------------------
+    # -- names and prepared variables ------------------------------------------------------
 
     def _check_names(self, names: Iterable[str], allowed=None):
         for name in names:
@@ -220,27 +222,15 @@ class FMUModel:
             if var.type not in _NUMERIC_TYPES:
                 raise TypeError(f"{self.path.name}: {name} is of type {var.type}; only Real, Boolean and Integer are supported")
 
-    def _buffer(self, names: tuple[str, ...]):
-        """(value references, ctypes values, numpy view) of Real names; for names with Booleans or
-        Integers, (positions, value references, ctypes values) of each type."""
-        buf = self._buffers.get(names)
-        if buf is None:
-            self._check_names(names)
-            types = [self.variables[n].type for n in names]
-            if all(t == "Real" for t in types):
-                vrs = (fmi2ValueReference * len(names))(*(self.variables[n].valueReference for n in names))
-                values = (fmi2Real * len(names))()
-                buf = (vrs, values, np.frombuffer(values, dtype=np.float64))
-            else:
-                buf = {}
-                for fmi_type, ctype in (("Real", fmi2Real), ("Boolean", fmi2Boolean), ("Integer", fmi2Integer)):
-                    positions = [k for k, t in enumerate(types) if t == fmi_type]
-                    if positions:
-                        vrs = (fmi2ValueReference * len(positions))(*(self.variables[names[k]].valueReference
-                                                                      for k in positions))
-                        buf[fmi_type] = (positions, vrs, (ctype * len(positions))())
-            self._buffers[names] = buf
-        return buf
+    def prepare(self, names: Iterable[str], allowed=None) -> PreparedVariables:
+        """The variables ``names`` (of a causality in ``allowed``, any if None), checked and with
+        their value references prepared, to set or read by position (:class:`PreparedVariables`);
+        the same object for the same names."""
+        key = (tuple(names), allowed)
+        prepared = self._prepared.get(key)
+        if prepared is None:
+            prepared = self._prepared[key] = PreparedVariables(self, *key)
+        return prepared
 
     def _typed_number(self, name: str, value: float) -> float | int:
         """``value`` as the ctypes buffer of the variable's type takes it."""
@@ -269,34 +259,7 @@ class FMUModel:
         if self._fmu is None:
             self._require_open("setting " + ", ".join(values))
         names = tuple(values)
-        if (names, allowed) not in self._checked:
-            self._check_names(names, allowed)
-            self._checked.add((names, allowed))
-        try:
-            numbers = [float(values[name]) for name in names]
-        except (TypeError, ValueError):
-            name, value = next((n, values[n]) for n in names if not _is_number(values[n]))
-            raise TypeError(f"{self.path.name}: {name} = {value!r} at t = {self.time:g} s is not a number") from None
-        if not all(map(math.isfinite, numbers)):
-            name, value = next((n, v) for n, v in zip(names, numbers) if not math.isfinite(v))
-            raise ValueError(f"{self.path.name}: {name} = {value} at t = {self.time:g} s is not finite")
-        buffer = self._buffer(names)
-        last = self._last_inputs
-        for name, value in zip(names, numbers):
-            if name in last:
-                last[name] = value
-        if isinstance(buffer, tuple):
-            vrs, buf, array = buffer
-            array[:] = numbers
-            self._call(lambda: f"setting {', '.join(names)}", self._fmu.fmi2SetReal, self._fmu.component, vrs,
-                       len(names), buf)
-            return
-        typed = [self._typed_number(name, number) for name, number in zip(names, numbers)]
-        for fmi_type, (positions, vrs, buf) in buffer.items():
-            for j, k in enumerate(positions):
-                buf[j] = typed[k]
-            setter = getattr(self._fmu, f"fmi2Set{fmi_type}")
-            self._call(lambda: f"setting {', '.join(names)}", setter, self._fmu.component, vrs, len(positions), buf)
+        self.prepare(names, allowed).set([values[name] for name in names])
 
     def initialize(self, inputs: Mapping[str, float] | None = None) -> None:
         """Set the initial inputs and leave initialisation mode."""
@@ -312,18 +275,7 @@ class FMUModel:
         names = tuple(names)
         if self._fmu is None:
             self._require_open(f"getting {', '.join(names[:3])}")
-        buffer = self._buffer(names)
-        if isinstance(buffer, tuple):
-            vrs, buf, array = buffer
-            self._call(lambda: f"getting {', '.join(names[:3])}", self._fmu.fmi2GetReal, self._fmu.component, vrs,
-                       len(names), buf)
-            return array.copy()
-        result = np.empty(len(names))
-        for fmi_type, (positions, vrs, buf) in buffer.items():
-            getter = getattr(self._fmu, f"fmi2Get{fmi_type}")
-            self._call(lambda: f"getting {', '.join(names[:3])}", getter, self._fmu.component, vrs, len(positions), buf)
-            result[positions] = [float(b) for b in buf]
-        return result
+        return np.array(self.prepare(names).get())
 
     def step(self, dt: float) -> None:
         """Advance by one communication step of ``dt`` seconds."""
@@ -374,6 +326,85 @@ class FMUModel:
             self.close()
         except Exception:
             pass
+
+
+class PreparedVariables:
+    """Variables of one :class:`FMUModel`, checked once and set or read by value references and
+    ctypes buffers prepared once (:meth:`FMUModel.prepare`), as sequences of numbers in the order
+    of ``names``: the fast path of a master that sets and reads the same variables every step.
+    Real, Boolean and Integer variables are numbers alike (a Boolean 0/1, an Integer a whole
+    number), as :meth:`FMUModel.set` and :meth:`FMUModel.get` take and give them."""
+
+    def __init__(self, model: FMUModel, names: tuple[str, ...], allowed=None):
+        model._check_names(names, allowed)
+        self.model, self.names = model, names
+        types = [model.variables[name].type for name in names]
+        #: (FMI type, positions in names, value references, ctypes buffer) of each type present
+        self._groups = []
+        for fmi_type, ctype in (("Real", fmi2Real), ("Boolean", fmi2Boolean), ("Integer", fmi2Integer)):
+            positions = [k for k, t in enumerate(types) if t == fmi_type]
+            if positions:
+                vrs = (fmi2ValueReference * len(positions))(*(model.variables[names[k]].valueReference
+                                                              for k in positions))
+                self._groups.append((fmi_type, positions, vrs, (ctype * len(positions))()))
+        #: all Real: one buffer in the order of names
+        self._real = all(t == "Real" for t in types)
+        #: positions of the inputs among the names: their last values go into an FMUError's message
+        self._inputs = [k for k, name in enumerate(names) if model.variables[name].causality == "input"]
+
+    def _setting(self) -> str:
+        return f"setting {', '.join(self.names)}"
+
+    def _getting(self) -> str:
+        return f"getting {', '.join(self.names[:3])}"
+
+    def _open_fmu(self, action: Callable[[], str]):
+        fmu = self.model._fmu
+        if fmu is None:
+            self.model._require_open(action())
+        return fmu
+
+    def set(self, values: Sequence[float]) -> None:
+        """Set the variables to ``values`` (SI units, in the order of ``names``)."""
+        model, names = self.model, self.names
+        fmu = self._open_fmu(self._setting)
+        try:
+            floats = [float(value) for value in values]
+        except (TypeError, ValueError):
+            name, value = next((n, v) for n, v in zip(names, values) if not _is_number(v))
+            raise TypeError(f"{model.path.name}: {name} = {value!r} at t = {model.time:g} s is not a number") from None
+        if not all(map(math.isfinite, floats)):
+            name, value = next((n, v) for n, v in zip(names, floats) if not math.isfinite(v))
+            raise ValueError(f"{model.path.name}: {name} = {value} at t = {model.time:g} s is not finite")
+        if len(self._inputs) == len(names):
+            model._last_inputs.update(zip(names, floats))
+        else:
+            model._last_inputs.update((names[k], floats[k]) for k in self._inputs)
+        if self._real:
+            _, _, vrs, buf = self._groups[0]
+            buf[:] = floats
+            model._call(self._setting, fmu.fmi2SetReal, fmu.component, vrs, len(floats), buf)
+            return
+        typed = [model._typed_number(name, number) for name, number in zip(names, floats)]
+        for fmi_type, positions, vrs, buf in self._groups:
+            for j, k in enumerate(positions):
+                buf[j] = typed[k]
+            model._call(self._setting, getattr(fmu, f"fmi2Set{fmi_type}"), fmu.component, vrs, len(positions), buf)
+
+    def get(self) -> list[float]:
+        """Current values (SI units) as a new list of floats in the order of ``names``."""
+        model = self.model
+        fmu = self._open_fmu(self._getting)
+        if self._real:
+            _, _, vrs, buf = self._groups[0]
+            model._call(self._getting, fmu.fmi2GetReal, fmu.component, vrs, len(buf), buf)
+            return buf[:]
+        result = [0.0] * len(self.names)
+        for fmi_type, positions, vrs, buf in self._groups:
+            model._call(self._getting, getattr(fmu, f"fmi2Get{fmi_type}"), fmu.component, vrs, len(positions), buf)
+            for j, k in enumerate(positions):
+                result[k] = float(buf[j])
+        return result
 
 
 def _article(word: str) -> str:

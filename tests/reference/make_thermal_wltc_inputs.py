@@ -34,12 +34,12 @@ class _Recording(CoSimulation):
         self.starts = super()._thermal_starts(battery_K, walls_K)
         return self.starts
 
-    def _thermal_inputs(self, controller, command, cabin_out, v_mps, q_joule_W):
-        u = super()._thermal_inputs(controller, command, cabin_out, v_mps, q_joule_W)
+    def _thermal_inputs(self, controller, command, *args):
+        u = super()._thermal_inputs(controller, command, *args)
         if command is None:  # initialisation: a new drive starts
             self.inputs = []
         else:
-            self.inputs.append([u[n] for n in NAMES])
+            self.inputs.append([getattr(u, n) for n in NAMES])
         return u
 
 
