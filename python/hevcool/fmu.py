@@ -85,6 +85,12 @@ def _callbacks():
     return _CALLBACKS
 
 
+def _needed_to_load(member: str) -> bool:
+    """Whether an FMU archive's member is needed to load and run the FMU: all but its C sources
+    and documentation (the thermal system's sources are 2 MB of its 3.6)."""
+    return not member.startswith(("sources/", "documentation/"))
+
+
 def _model_description(path: Path):
     """fmpy's parse of the modelDescription.xml of the FMU file ``path``, parsed once per process
     and file content (keyed by the resolved path and the file's SHA-256: a rebuilt FMU is parsed
@@ -187,7 +193,7 @@ class FMUModel:
         if md.coSimulation is None:
             raise BrokenFMUError(self.path, "it has no Co-Simulation interface")
         try:
-            self._unzipdir = extract(str(self.path))
+            self._unzipdir = extract(str(self.path), include=_needed_to_load)
             self._fmu = FMU2Slave(guid=md.guid, unzipDirectory=self._unzipdir,
                                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName=self._instance_id)
         except Exception as exc:  # a damaged archive, or fmpy's plain Exception naming a temporary folder
