@@ -79,3 +79,16 @@ def test_a_byte_order_mark_is_not_part_of_the_header(tmp_path):
     path = tmp_path / "excel.csv"
     path.write_bytes("time_s,speed_kmh\n0,0\n60,40\n120,40\n180,0\n".encode("utf-8-sig"))
     assert load_cycle(path).max_speed_mps * 3.6 == pytest.approx(40.0)
+
+
+def test_a_file_loaded_again_is_read_again(tmp_path):
+    """Loading a cycle again (once per case of a sweep) gives the same cycle and the same warnings;
+    the file changed at the same path is validated afresh."""
+    path = _file(tmp_path, "time_s,speed_kmh\n0,0\n1,10\n2,0\n")
+    for _ in range(2):
+        with pytest.warns(CycleWarning, match="3 data rows, 2 s and 3 m"):
+            cycle = load_cycle(path)
+        assert cycle.time_s.tolist() == [0.0, 1.0, 2.0] and cycle.speed_kmh.tolist() == pytest.approx([0.0, 10.0, 0.0])
+    path.write_text("time_s,speed_kmh\n0,0\n1,100\n2,0\n")
+    with pytest.raises(CycleError, match=r"line 3 \(data row 2\): speed_kmh = 100 gives an acceleration of 27.8 m/s²"):
+        load_cycle(path)

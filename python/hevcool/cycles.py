@@ -27,11 +27,13 @@ in km/h but an ordinary drive in m/s (see :data:`MPS_SUSPECT_MAX_KMH`), and a cy
 from __future__ import annotations
 
 import csv
+import hashlib
 import math
 import re
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -196,7 +198,7 @@ def _number(text: str, path: Path, line: int, row: int, column: str) -> float:
     return x
 
 
-def _plausibility(path: Path, times: list[float], speeds_kmh: list[float], lines: list[int]) -> None:
+def _plausibility(path: Path, times: tuple[float, ...], speeds_kmh: tuple[float, ...], lines: tuple[int, ...]) -> None:
     """Warn about a speed column that looks like m/s and about a cycle too short for l/100 km."""
     t, v = np.asarray(times), np.asarray(speeds_kmh)
     i_max = int(np.argmax(v))
@@ -214,6 +216,21 @@ def _plausibility(path: Path, times: list[float], speeds_kmh: list[float], lines
                       f"than {MIN_MEANINGFUL_DISTANCE_M / 1000:g} km a fuel consumption per distance "
                       f"(l/100 km) means little (the engine may not even start)",
                       CycleWarning, stacklevel=3)
+
+
+class _Rows(NamedTuple):
+    """A cycle file's validated contents (immutable)."""
+
+    header: tuple[str, ...]     #: the ``#`` comment lines before the header, without the ``#``
+    time_s: tuple[float, ...]
+    speed_kmh: tuple[float, ...]
+    lines: tuple[int, ...]      #: line number of each data row
+
+
+#: the cycle file last parsed at each path in this process, with what it was parsed from and for:
+#: ((SHA-256 of the text, largest acceleration), its rows). A sweep or a calibration loads the
+#: same cycle for every case; the rows are immutable, and a changed file is parsed afresh.
+_PARSED: dict[str, tuple[tuple[str, float], _Rows]] = {}
 
 
 def load_cycle(name_or_path: str | Path, *,
@@ -241,7 +258,25 @@ def load_cycle(name_or_path: str | Path, *,
         text = path.read_text(encoding="utf-8-sig")  # a spreadsheet's byte-order mark is no header text
     except (OSError, UnicodeDecodeError) as exc:
         raise CycleError(f"cannot read cycle file {path}: {exc}") from None
+    parsed_from = (hashlib.sha256(text.encode()).hexdigest(), max_acceleration_mps2)
+    kept = _PARSED.get(str(path))
+    if kept is not None and kept[0] == parsed_from:
+        rows = kept[1]
+    else:
+        rows = _parse(text, path, max_acceleration_mps2)
+        _PARSED[str(path)] = (parsed_from, rows)
+    _plausibility(path, rows.time_s, rows.speed_kmh, rows.lines)
+    return DriveCycle(
+        name=name,
+        time_s=np.asarray(rows.time_s),
+        speed_mps=np.asarray(rows.speed_kmh) / KMH_PER_MPS,
+        source=str(path),
+        header=rows.header,
+    )
 
+
+def _parse(text: str, path: Path, max_acceleration_mps2: float) -> _Rows:
+    """The rows of a cycle file's ``text``, validated (CycleError naming line, row, column, value)."""
     header_lines: list[str] = []
     columns: list[str] | None = None
     i_time = i_speed = -1
@@ -304,12 +339,4 @@ def load_cycle(name_or_path: str | Path, *,
         raise CycleError(f"{path}: no header line found (expected '{TIME_COLUMN},{SPEED_COLUMN}')")
     if len(times) < 2:
         raise CycleError(f"{path}: a cycle needs at least 2 data rows, found {len(times)}")
-    _plausibility(path, times, speeds_kmh, rows_lines)
-
-    return DriveCycle(
-        name=name,
-        time_s=np.asarray(times),
-        speed_mps=np.asarray(speeds_kmh) / KMH_PER_MPS,
-        source=str(path),
-        header=tuple(header_lines),
-    )
+    return _Rows(tuple(header_lines), tuple(times), tuple(speeds_kmh), tuple(rows_lines))
