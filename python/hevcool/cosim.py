@@ -388,6 +388,14 @@ TRACE_TOLERANCE_KMH = 2.0
 TRACE_TOLERANCE_S = 1.0
 
 
+def _over_windows(ufunc: np.ufunc, values: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``ufunc.reduce(values[lo[i]:hi[i]])`` for every i, each window non-empty: one ``reduceat``
+    over the index pairs (lo[i], hi[i]), whose every second result is a window's (the padding
+    makes an end index of len(values) valid)."""
+    padded = np.append(values, values[-1])
+    return ufunc.reduceat(padded, np.column_stack((lo, hi)).ravel())[::2]
+
+
 def cycle_following(df: pd.DataFrame) -> dict:
     """Whether the vehicle followed the cycle within the WLTP speed-trace tolerance
     (:data:`TRACE_TOLERANCE_KMH`, :data:`TRACE_TOLERANCE_S`), and its largest speed error (km/h)
@@ -398,8 +406,8 @@ def cycle_following(df: pd.DataFrame) -> dict:
     target = df["vehicle_speed_target_mps"].to_numpy() * 3.6
     lo = np.searchsorted(t, t - TRACE_TOLERANCE_S - 1e-9, side="left")
     hi = np.searchsorted(t, t + TRACE_TOLERANCE_S + 1e-9, side="right")
-    upper = np.array([target[a:b].max() for a, b in zip(lo, hi)]) + TRACE_TOLERANCE_KMH
-    lower = np.array([target[a:b].min() for a, b in zip(lo, hi)]) - TRACE_TOLERANCE_KMH
+    upper = _over_windows(np.maximum, target, lo, hi) + TRACE_TOLERANCE_KMH
+    lower = _over_windows(np.minimum, target, lo, hi) - TRACE_TOLERANCE_KMH
     error = np.abs(v - target)
     worst = int(np.argmax(error))
     return {"follows_cycle": bool(np.all((v <= upper) & (v >= lower))),
