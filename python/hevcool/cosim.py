@@ -90,6 +90,15 @@ _POWERTRAIN_STATE = tuple(STEP_FIELDS.index(name) for name in (
     "engine_power_W", "fuel_power_W", "powertrain_wheel_power_W", "em_electric_power_W"))
 
 
+def _step_means(before: ThermalOutputs, after: ThermalOutputs, dt: float) -> tuple[float, ...]:
+    """The mean electric powers of the compressor, blower, pump and condenser fan and the mean heat
+    flow from the cabin interior into the battery over a step of ``dt`` s, W, from the energies the
+    thermal system integrates (its outputs before and after the step)."""
+    return ((after.E_comp_el - before.E_comp_el) / dt, (after.E_blower_el - before.E_blower_el) / dt,
+            (after.E_pump_el - before.E_pump_el) / dt, (after.E_fan_el - before.E_fan_el) / dt,
+            (after.E_batt_cabin - before.E_batt_cabin) / dt)
+
+
 def powertrain_state(step: tuple) -> dict:
     """What the energy-aware rule of the controller needs of a powertrain step: the engine's brake
     efficiency (None with the engine off) and whether the step recovered braking energy."""
@@ -600,12 +609,7 @@ class CoSimulation:
                 set_thermal(inputs)
                 thermal.step(dt)
                 before, thermal_out = thermal_out, ThermalOutputs._make(read_thermal())
-                # the mean electric powers and the battery-cabin heat over the step, from the FMU's integrals
-                p_comp = (thermal_out.E_comp_el - before.E_comp_el) / dt
-                p_blower = (thermal_out.E_blower_el - before.E_blower_el) / dt
-                p_pump = (thermal_out.E_pump_el - before.E_pump_el) / dt
-                p_fan = (thermal_out.E_fan_el - before.E_fan_el) / dt
-                q_batt_cabin = (thermal_out.E_batt_cabin - before.E_batt_cabin) / dt
+                p_comp, p_blower, p_pump, p_fan, q_batt_cabin = _step_means(before, thermal_out, dt)
                 set_cabin(CabinStepInputs(v_veh=v_now, m_flow_vent=thermal_out.m_flow_vent,
                                           T_vent=thermal_out.T_air_off, W_vent=thermal_out.X_air_off,
                                           Q_flow_batt=-q_batt_cabin, f_fresh=self._fresh_share))
