@@ -178,6 +178,8 @@ def test_prepared_variables_are_set_and_read_by_position(fmus):
             model.prepare(["T1"], allowed=("input",))
         with pytest.raises(FMUError, match=r"T_amb = -5 is outside its range.*\(last inputs: T_amb=-5\)"):
             inputs.set([-5.0])
+        model.set({})  # nothing to set or read
+        assert model.get([]).tolist() == [] and model.prepare([]).get() == []
 
 
 def test_several_instances_in_one_process(fmus):

@@ -353,8 +353,8 @@ class PreparedVariables:
                 vrs = (fmi2ValueReference * len(positions))(*(model.variables[names[k]].valueReference
                                                               for k in positions))
                 self._groups.append((fmi_type, positions, vrs, (ctype * len(positions))()))
-        #: all Real: one buffer in the order of names
-        self._real = all(t == "Real" for t in types)
+        #: only Real variables: one buffer in the order of names
+        self._real = [group[0] for group in self._groups] == ["Real"]
         #: positions of the inputs among the names: their last values go into an FMUError's message
         self._inputs = [k for k, name in enumerate(names) if model.variables[name].causality == "input"]
 
