@@ -8,10 +8,10 @@
 Value references and the ctypes buffers for each set of names are cached, so a step costs a few
 foreign calls. A master that sets and reads the same variables at every step prepares them once
 (:meth:`FMUModel.prepare`) and passes plain sequences of numbers in their order, with no names
-to look up per step. Every failure of the FMU is raised as :class:`FMUError`, which names the FMU, the
-simulation time, the last inputs and the FMU's own log messages; an FMU file that is damaged, or
-lacks a variable asked for, is an error that names the file and says to rebuild it. Real, Boolean
-and Integer variables are set and read as numbers (a Boolean as 0/1 or False/True).
+to look up per step. Every failure of the FMU is raised as :class:`FMUError`, which names the
+FMU, the simulation time, the last inputs and the FMU's own log messages; an FMU file that is
+damaged, or lacks a variable asked for, is an error that names the file and says to rebuild it.
+Real, Boolean and Integer variables are set and read as numbers (a Boolean as 0/1 or False/True).
 """
 
 from __future__ import annotations
