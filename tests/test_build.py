@@ -156,6 +156,32 @@ def test_out_of_range_input_is_an_fmu_error_naming_the_variable(fmus):
             model.set({"T_amb": -5.0})
 
 
+def test_prepared_variables_are_set_and_read_by_position(fmus):
+    """Variables prepared once are set and read by position as set() and get() do by name; a bad
+    value names its variable, and an FMU error reports the inputs set that way."""
+    with FMUModel(fmus["RCNetwork"]) as model:
+        model.initialize()
+        inputs, outputs = model.prepare(["T_amb"], allowed=("input",)), model.prepare(["T1", "Q_amb"])
+        assert model.prepare(("T1", "Q_amb")) is outputs
+        inputs.set([310.0])
+        for _ in range(100):
+            model.step(1.0)
+        T1, Q_amb = outputs.get()
+        t = np.arange(0.0, 101.0)
+        assert abs(T1 - rc_exact(t, np.full_like(t, 310.0))[-1]) < 1e-3
+        assert [T1, Q_amb] == model.get(["T1", "Q_amb"]).tolist()
+        with pytest.raises(ValueError, match="T_amb = nan at t = 100 s is not finite"):
+            inputs.set([float("nan")])
+        with pytest.raises(TypeError, match="T_amb = None at t = 100 s is not a number"):
+            inputs.set([None])
+        with pytest.raises(KeyError, match="T1 is an output, not an input"):
+            model.prepare(["T1"], allowed=("input",))
+        with pytest.raises(FMUError, match=r"T_amb = -5 is outside its range.*\(last inputs: T_amb=-5\)"):
+            inputs.set([-5.0])
+        model.set({})  # nothing to set or read
+        assert model.get([]).tolist() == [] and model.prepare([]).get() == []
+
+
 def test_several_instances_in_one_process(fmus):
     a = FMUModel(fmus["RCNetwork"], parameters={"C1": 250.0})
     b = FMUModel(fmus["RCNetwork"])
@@ -251,21 +277,39 @@ def test_a_broken_fmu_is_an_error_naming_the_file(fmus, tmp_path):
         FMUModel(fmu)
 
 
-def test_a_variable_missing_from_the_fmu_names_the_file(fmus, tmp_path):
-    """An FMU older than the code that uses it (here: T_amb renamed)."""
-    fmu = tmp_path / "RC.fmu"
-    with zipfile.ZipFile(fmus["RCNetwork"]) as old, zipfile.ZipFile(fmu, "w") as new:
+def _rename_T_amb(source, fmu):
+    """Write ``source`` to ``fmu`` with its input T_amb renamed T_ambient in the modelDescription."""
+    with zipfile.ZipFile(source) as old, zipfile.ZipFile(fmu, "w") as new:
         for item in old.infolist():
             data = old.read(item)
             if item.filename == "modelDescription.xml":
                 data = data.replace(b'name="T_amb"', b'name="T_ambient"')
             new.writestr(item, data)
+
+
+def test_a_variable_missing_from_the_fmu_names_the_file(fmus, tmp_path):
+    """An FMU older than the code that uses it (here: T_amb renamed)."""
+    fmu = tmp_path / "RC.fmu"
+    _rename_T_amb(fmus["RCNetwork"], fmu)
     with FMUModel(fmu) as model:
         for access in (lambda: model.units["T_amb"], lambda: model.set({"T_amb": 300.0})):
             with pytest.raises(UnknownVariableError) as error:
                 access()
             assert str(error.value).startswith("RC.fmu has no variable 'T_amb'; did you mean ") and "T_ambient" in str(error.value)
             assert f"{fmu} is out of date: run `make build-fmus`" in str(error.value)
+
+
+def test_the_model_description_is_parsed_once_per_file_content(fmus, tmp_path):
+    """Instances of one FMU file share its parsed modelDescription; the file rewritten at the same
+    path with other content is parsed afresh."""
+    fmu = tmp_path / "RC.fmu"
+    shutil.copy(fmus["RCNetwork"], fmu)
+    with FMUModel(fmu) as a, FMUModel(fmu) as b:
+        assert a.model_description is b.model_description
+    _rename_T_amb(fmus["RCNetwork"], fmu)
+    with FMUModel(fmu) as c:
+        assert c.model_description is not a.model_description
+        assert "T_ambient" in c.variables and "T_amb" not in c.variables
 
 
 def test_omc_missing_is_a_one_line_error(monkeypatch, tmp_path):
