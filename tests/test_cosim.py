@@ -211,6 +211,38 @@ def test_sun_soak_starts_the_drive_from_the_parked_state(fmus):
         RunOptions(soak="moon")
 
 
+def test_weather_moves_the_drive_through_a_changing_climate(fmus):
+    """``weather`` (a measured trace's climate): a weather that holds the run's climate gives the
+    same run, bit for bit; a sun that sets halfway changes nothing before and cools the cabin after."""
+    import pandas as pd
+
+    cycle = load_cycle("WLTC").head(300.0)
+    climate, dusk = Climate(308.15, 800.0, 0.4), Climate(303.15, 0.0, 0.6)
+    options = RunOptions(ac=False, charge_balance=False)
+    plain = CoSimulation(cycle, climate, options, fmus=fmus).run().timeseries
+    held = CoSimulation(cycle, climate, options, fmus=fmus, weather=lambda t: climate).run().timeseries
+    pd.testing.assert_frame_equal(held, plain, check_exact=True)
+    evening = CoSimulation(cycle, climate, options, fmus=fmus,
+                           weather=lambda t: climate if t < 150.0 else dusk).run().timeseries
+    before, after = evening["time_s"] <= 150.0, evening["time_s"] > 150.0
+    assert evening.loc[before, "cabin.T_air"].equals(plain.loc[before, "cabin.T_air"])
+    assert (evening.loc[after, "cabin.W_amb"] != plain.loc[after, "cabin.W_amb"]).all()
+    assert plain["cabin.T_air"].iloc[-1] - evening["cabin.T_air"].iloc[-1] > 0.2
+
+
+def test_interior_start_temperature(fmus):
+    """``interior_start_K``: the cabin interior starts apart from the air (a tests.toml start)."""
+    cycle = load_cycle("WLTC").head(10.0)
+    options = RunOptions(ac=False, charge_balance=False, interior_start_K=323.15)
+    df = CoSimulation(cycle, Climate(308.15, 800.0, 0.4), options, fmus=fmus).run().timeseries
+    assert df["cabin.T_int_low"].iloc[0] == pytest.approx(323.15, abs=0.5)
+    assert df["cabin.T_air"].iloc[0] < 312.0
+    with pytest.raises(ValueError, match="interior_start_K only with soak='shade'"):
+        RunOptions(soak="sun", interior_start_K=323.15)
+    with pytest.raises(ValueError, match="interior_start_K = 400.0 is outside"):
+        RunOptions(interior_start_K=400.0)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("ambient_C, solar, rh", [(60.0, 1500.0, 1.0), (60.0, 800.0, 0.4), (45.0, 1200.0, 0.9)])
 def test_protections_keep_the_circuit_subcritical_at_the_hot_end_of_the_envelope(fmus, ambient_C, solar, rh):

@@ -82,7 +82,8 @@ ThermalInputs = namedtuple("ThermalInputs", (
     "n_comp", "txv1_open", "txv2_open", "m_flow_blower", "T_evap_in", "X_evap_in", "v_veh", "T_amb", "Q_gen",
     "T_cabin_int", "pump_on", "fan_speed", "m_flow_air_engine", "T_vent_set"))
 #: the cabin FMU's inputs that change during a drive
-CabinStepInputs = namedtuple("CabinStepInputs", ("v_veh", "m_flow_vent", "T_vent", "W_vent", "Q_flow_batt", "f_fresh"))
+CabinStepInputs = namedtuple("CabinStepInputs", ("T_amb", "phi_amb", "SI", "v_veh", "m_flow_vent", "T_vent", "W_vent",
+                                                 "Q_flow_batt", "f_fresh"))
 _SPEED = STEP_FIELDS.index("vehicle_speed_mps")
 _JOULE = STEP_FIELDS.index("battery_joule_heat_W")
 _FUEL_POWER = STEP_FIELDS.index("fuel_power_W")
@@ -173,8 +174,8 @@ class RunOptions:
     (:func:`hevcool.powertrain.balance.balance_initial_soc`; the first pass starts from
     ``initial_soc``, default the vehicle file's, and gives the single-pass GTR 15 figure). ``max_ac`` runs the A/C at its
     maximum (the climatic-chamber pull-down). ``soak``: ``"shade"`` starts cabin and battery at the
-    ambient temperature (or at ``cabin_start_K``/``battery_start_K``), the cabin air at the ambient
-    humidity; ``"sun"`` first parks the vehicle (A/C, engine and pump off, empty) under the run's
+    ambient temperature (or at ``cabin_start_K``/``battery_start_K``, the cabin interior at
+    ``interior_start_K``, default the cabin air's), the cabin air at the ambient humidity; ``"sun"`` first parks the vehicle (A/C, engine and pump off, empty) under the run's
     climate for ``soak_hours`` h, or until cabin air and battery are within ``soak_margin_K`` of
     saturation when ``soak_hours`` is None, and starts the drive from that state. ``fresh_air``:
     None lets the climate control choose the intake (recirculation while it saves cooling, with a
@@ -193,6 +194,7 @@ class RunOptions:
     initial_soc: float | None = None
     battery_start_K: float | None = None
     cabin_start_K: float | None = None
+    interior_start_K: float | None = None
     soak: str = "shade"
     soak_hours: float | None = None
     soak_margin_K: float = SOAK_SATURATION_MARGIN_K
@@ -222,10 +224,12 @@ class RunOptions:
                   ("battery_start_K", "K", lambda v: _within(v, *self.BATTERY_START_RANGE_K),
                    "is outside {:g}..{:g} K (-40..65 °C)".format(*self.BATTERY_START_RANGE_K)),
                   ("cabin_start_K", "K", lambda v: _within(v, *self.CABIN_START_RANGE_K),
+                   "is outside {:g}..{:g} K (-40..90 °C)".format(*self.CABIN_START_RANGE_K)),
+                  ("interior_start_K", "K", lambda v: _within(v, *self.CABIN_START_RANGE_K),
                    "is outside {:g}..{:g} K (-40..90 °C)".format(*self.CABIN_START_RANGE_K)))
         for name, unit, ok, problem in checks:
             value = getattr(self, name)
-            if value is None and name in ("initial_soc", "battery_start_K", "cabin_start_K"):
+            if value is None and name in ("initial_soc", "battery_start_K", "cabin_start_K", "interior_start_K"):
                 continue
             value = _number("RunOptions", name, value, unit)
             if not ok(value):
@@ -250,9 +254,10 @@ class RunOptions:
             raise ValueError(f"RunOptions: climate_control = {self.climate_control!r} is not None, "
                              f"'automatic' or 'cool_only'")
         check_occupant(self.clothing_clo, self.metabolic_met)
-        if self.soak == "sun" and (self.cabin_start_K is not None or self.battery_start_K is not None):
-            raise ValueError("a sun soak sets the start temperatures itself: give cabin_start_K and "
-                             "battery_start_K only with soak='shade'")
+        if self.soak == "sun" and any(v is not None for v in (self.cabin_start_K, self.battery_start_K,
+                                                             self.interior_start_K)):
+            raise ValueError("a sun soak sets the start temperatures itself: give cabin_start_K, "
+                             "battery_start_K and interior_start_K only with soak='shade'")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -424,17 +429,25 @@ def cycle_following(df: pd.DataFrame) -> dict:
 
 
 class CoSimulation:
-    """One vehicle over one cycle in one climate (see the module docs for the signal flow)."""
+    """One vehicle over one cycle in one climate (see the module docs for the signal flow).
+
+    ``weather``, if given, is the climate during the drive as a function of the time from its
+    start (s; a measured trace): the cabin and the thermal system, the climate control and the
+    radiator's air follow it step by step (at each step's middle); ``climate`` is then that of the
+    soak, the start and the summary, and the powertrain's air density stays that of ``climate``.
+    """
 
     def __init__(self, cycle: DriveCycle | str | Path, climate: Climate, options: RunOptions = RunOptions(),
                  fmus: dict[str, Path] | None = None, vehicle: Vehicle | VehicleParams | None = None,
                  controller_params=None, instances: FMUInstances | None = None,
-                 cabin_parameters: dict[str, float] | None = None):
+                 cabin_parameters: dict[str, float] | None = None,
+                 weather: Callable[[float], Climate] | None = None):
         _check_arguments(cycle, climate, options, fmus)
         cycle = cycle if isinstance(cycle, DriveCycle) else load_cycle(cycle)
         _check_cost(cycle, options)
         self.cycle = cycle.resample(options.dt_s)
         self.climate = climate
+        self.weather = weather
         self.options = options
         #: the vehicle (:class:`~hevcool.vehicle.Vehicle`); its powertrain parameters are ``vehicle``
         self.definition = as_vehicle(vehicle)
@@ -488,6 +501,8 @@ class CoSimulation:
             cabin_K = o.cabin_start_K if o.cabin_start_K is not None else T_amb
             battery_K = o.battery_start_K if o.battery_start_K is not None else T_amb
             cabin = uniform_start(self.fmus["Cabin"], self._cabin_inputs(0.0, 0.0, cabin_K), cabin_K, instances)
+            if o.interior_start_K is not None:
+                cabin.update({"T_int_up_start": o.interior_start_K, "T_int_low_start": o.interior_start_K})
             return StartState(cabin, battery_K)
         return self.soak(instances, None if o.soak_hours is None else 3600.0 * o.soak_hours, o.soak_margin_K)
 
@@ -588,29 +603,32 @@ class CoSimulation:
                 thermal.prepare(THERMAL_OUTPUTS).get
             set_cabin, read_cabin = cabin.prepare(CabinStepInputs._fields, ("input",)).set, \
                 cabin.prepare(CABIN_OUTPUTS).get
-            target_mps = cycle.speed_mps.tolist()
+            target_mps, time_s = cycle.speed_mps.tolist(), cycle.time_s.tolist()
             cabin.initialize(cabin_inputs)
             cabin_out = CabinOutputs._make(read_cabin())
-            thermal.initialize(self._thermal_inputs(controller, None, cabin_out, target_mps[0], 0.0, 0.0, True)._asdict())
+            thermal.initialize(self._thermal_inputs(controller, None, cabin_out, c, target_mps[0], 0.0, 0.0,
+                                                    True)._asdict())
             thermal_out = ThermalOutputs._make(read_thermal())
             q_joule, radiator_air = 0.0, 0.0
             every = self._control_every
             energy_rule = controller.params.energy_rule  # the previous powertrain step at step k
             for k in range(n):
+                w = self.climate_at(time_s[k] + 0.5 * dt)
                 decide = k % every == 0
                 if decide:  # the controller's sample instants; its commands are held in between
                     command = controller.step(
                         dt * every, cabin_out.T_air, thermal_out.T_batt, thermal_out.T_evap, thermal_out.T_chiller,
                         p_discharge_Pa=thermal_out.p_discharge, T_discharge_K=thermal_out.T_discharge,
-                        T_fin_K=thermal_out.T_evap_fin, T_ambient_K=c.ambient_K,
+                        T_fin_K=thermal_out.T_evap_fin, T_ambient_K=w.ambient_K,
                         **(powertrain_state(rows_pt[-1]) if energy_rule and rows_pt else {}))
                 v_now = target_mps[0] if k == 0 else rows_pt[-1][_SPEED]
-                inputs = self._thermal_inputs(controller, command, cabin_out, v_now, q_joule, radiator_air, decide)
+                inputs = self._thermal_inputs(controller, command, cabin_out, w, v_now, q_joule, radiator_air, decide)
                 set_thermal(inputs)
                 thermal.step(dt)
                 before, thermal_out = thermal_out, ThermalOutputs._make(read_thermal())
                 p_comp, p_blower, p_pump, p_fan, q_batt_cabin = _step_means(before, thermal_out, dt)
-                set_cabin(CabinStepInputs(v_veh=v_now, m_flow_vent=thermal_out.m_flow_vent,
+                set_cabin(CabinStepInputs(T_amb=w.ambient_K, phi_amb=w.relative_humidity, SI=w.solar_W_m2,
+                                          v_veh=v_now, m_flow_vent=thermal_out.m_flow_vent,
                                           T_vent=thermal_out.T_air_off, W_vent=thermal_out.X_air_off,
                                           Q_flow_batt=-q_batt_cabin, f_fresh=self._fresh_share))
                 cabin.step(dt)
@@ -618,7 +636,7 @@ class CoSimulation:
                 step = powertrain.step_tuple(target_mps[k + 1], dt, thermal_out.T_batt,
                                              max(p_comp, 0.0), max(p_blower + p_pump + p_fan, 0.0))
                 q_joule = step[_JOULE]
-                radiator_air = controller.engine_cooling_air(step[_FUEL_POWER], c.ambient_K, dt)
+                radiator_air = controller.engine_cooling_air(step[_FUEL_POWER], w.ambient_K, dt)
                 rows_pt.append(step)
                 rows_thermal.append(thermal_out)
                 rows_cabin.append((*cabin_out, -q_batt_cabin))
@@ -637,11 +655,15 @@ class CoSimulation:
             raise RunError(f"the run stopped at t = {t_fail:g} s: {error}", result) from error
         return result
 
-    def _thermal_inputs(self, controller: ThermalController, command, cabin_out: CabinOutputs, v_mps: float,
-                        q_joule_W: float, radiator_air_kg_s: float, decide: bool) -> ThermalInputs:
-        """The thermal-system FMU's inputs; at a controller instant (``decide``) the climate
-        control chooses the intake, in between the held intake mixes the present cabin air."""
-        c = self.climate
+    def climate_at(self, t_s: float) -> Climate:
+        """The climate ``t_s`` s into the drive: ``weather(t_s)``, or the run's climate."""
+        return self.climate if self.weather is None else self.weather(t_s)
+
+    def _thermal_inputs(self, controller: ThermalController, command, cabin_out: CabinOutputs, c: Climate,
+                        v_mps: float, q_joule_W: float, radiator_air_kg_s: float, decide: bool) -> ThermalInputs:
+        """The thermal-system FMU's inputs in climate ``c``; at a controller instant (``decide``)
+        the climate control chooses the intake, in between the held intake mixes the present
+        cabin air."""
         if decide:
             source = controller.air_source(cabin_out.T_air, cabin_out.W_air, c.ambient_K, cabin_out.W_amb,
                                            cabin_out.x_CO2, self.options.dt_s * self._control_every)

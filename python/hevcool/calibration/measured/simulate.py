@@ -14,7 +14,7 @@ Parameters are dotted keys of the vehicle file (file units):
 tables and keys these are, given to ``CoSimulation(vehicle=...)``.
 
 The test's climate (ambient temperature, irradiance, humidity) follows the measured trace: the
-master's climate is updated every communication step (:class:`_TraceCoSimulation`). The hot soak
+co-simulation's ``weather`` (:class:`hevcool.cosim.CoSimulation`). The hot soak
 (parked, A/C off, blower and pump off) is stepped as :meth:`hevcool.cosim.CoSimulation.soak`,
 at :data:`SOAK_STEP_S`, from the start state of tests.toml. The simulated channels pass the
 first-order sensor lag of tests.toml (:func:`lag`) and are interpolated to the measurement times.
@@ -103,66 +103,6 @@ def _cabin_climate(climate: Climate) -> dict[str, float]:
     return {"T_amb": climate.ambient_K, "SI": climate.solar_W_m2, "phi_amb": climate.relative_humidity}
 
 
-class _CabinProxy:
-    """The Cabin FMU instance with its climate inputs set from the trace before every step."""
-
-    def __init__(self, inner, trace: Trace):
-        self._inner, self._trace, self._t = inner, trace, 0.0
-
-    def step(self, dt: float) -> None:
-        self._inner.set(_cabin_climate(_climate_at(self._trace, self._t + 0.5 * dt)), allowed=("input",))
-        self._inner.step(dt)
-        self._t += dt
-
-    def __getattr__(self, name):
-        return getattr(self._inner, name)
-
-
-class _TraceInstances:
-    """An FMU pool whose Cabin instances follow the trace's climate (:class:`_CabinProxy`)."""
-
-    def __init__(self, inner: FMUInstances, cabin_path: Path, trace: Trace):
-        self._inner, self._cabin, self._trace = inner, Path(cabin_path), trace
-
-    def acquire(self, path, parameters=None, tolerance=1e-6):
-        inst = self._inner.acquire(path, parameters, tolerance)
-        return _CabinProxy(inst, self._trace) if Path(path) == self._cabin else inst
-
-
-class _TraceCoSimulation(CoSimulation):
-    """A co-simulation whose climate follows a measured trace, with ThermalSystem parameters and
-    a start state from tests.toml."""
-
-    def __init__(self, trace: Trace, r: Resolved, instances: FMUInstances):
-        start = trace.start
-        cycle = DriveCycle(trace.name, trace.time_s, trace.speed_mps)
-        options = RunOptions(ac=trace.ac, max_ac=trace.kind == "pulldown", charge_balance=False,
-                             initial_soc=start.get("soc"), cabin_start_K=start["cabin_K"],
-                             battery_start_K=start["battery_K"], dt_s=DRIVE_STEP_S,
-                             tolerance=TOLERANCE)
-        super().__init__(cycle, _climate_at(trace, 0.0), options, fmus=r.fmus, vehicle=r.vehicle,
-                         instances=_TraceInstances(instances, r.fmus["Cabin"], trace))
-        self.trace, self._k = trace, 0
-
-    def start_state(self, instances):
-        state = super().start_state(instances)
-        if "interior_K" in self.trace.start:
-            state.cabin.update({"T_int_up_start": self.trace.start["interior_K"],
-                                "T_int_low_start": self.trace.start["interior_K"]})
-        return state
-
-    def _run(self, *args):
-        self._k = 0
-        self.climate = _climate_at(self.trace, 0.0)
-        return super()._run(*args)
-
-    def _thermal_inputs(self, controller, command, *args):
-        if command is not None:
-            self.climate = _climate_at(self.trace, (self._k + 0.5) * self.options.dt_s)
-            self._k += 1
-        return super()._thermal_inputs(controller, command, *args)
-
-
 def _soak(trace: Trace, r: Resolved, instances: FMUInstances) -> dict[str, np.ndarray]:
     """The parked vehicle (A/C, blower, pump off) under the trace's climate, from its start state."""
     cabin_fmu, thermal_fmu = r.fmus["Cabin"], r.fmus["ThermalSystem"]
@@ -202,7 +142,16 @@ def _soak(trace: Trace, r: Resolved, instances: FMUInstances) -> dict[str, np.nd
 
 
 def _drive(trace: Trace, r: Resolved, instances: FMUInstances) -> dict[str, np.ndarray]:
-    sim = _TraceCoSimulation(trace, r, instances)
+    """A drive or a pull-down in the trace's climate, from the start state of tests.toml, with
+    the ThermalSystem parameters of ``r``."""
+    start = trace.start
+    options = RunOptions(ac=trace.ac, max_ac=trace.kind == "pulldown", charge_balance=False,
+                         initial_soc=start.get("soc"), cabin_start_K=start["cabin_K"],
+                         battery_start_K=start["battery_K"], interior_start_K=start.get("interior_K"),
+                         dt_s=DRIVE_STEP_S, tolerance=TOLERANCE)
+    sim = CoSimulation(DriveCycle(trace.name, trace.time_s, trace.speed_mps), _climate_at(trace, 0.0), options,
+                       fmus=r.fmus, vehicle=r.vehicle, instances=instances,
+                       weather=lambda t: _climate_at(trace, t))
     result = sim.run()
     df = result.timeseries
     first = {"time_s": 0.0, "cabin_K": trace.start["cabin_K"], "battery_K": trace.start["battery_K"],
