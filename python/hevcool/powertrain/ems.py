@@ -86,7 +86,7 @@ class RuleBasedEms:
 
     def decide(self, f_req: float, v_mean: float, v_target: float, v0: float, gear: int,
                engine_was_on: bool, charge_event: bool, soc: float, p_dis_max: float,
-               p_chg_max: float, p_aux: float, engine_held: bool = False) -> tuple:
+               p_chg_max: float, p_aux: float, engine_held: bool) -> tuple:
         """Choose the mode and the torques for one step.
 
         Args:
