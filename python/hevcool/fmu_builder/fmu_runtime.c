@@ -70,6 +70,10 @@ double __wrap_pow(double a, double b);
 double __wrap_pow(double a, double b) { return pow_oldest(a, b); }
 #endif
 
+/* CVODE's counters kept in the instance (see add_cvode_counts) */
+enum { STAT_STEPS, STAT_RHS, STAT_NEWTON_ITERS, STAT_NEWTON_FAILS, STAT_ERROR_FAILS, STAT_SETUPS,
+       STAT_JACOBIANS, N_STATS };
+
 /* stepFailed: fmi2DoStep returned fmi2Discard; Failed: the FMI error state */
 typedef enum { Instantiated, InitializationMode, Running, StepFailed, Terminated, Failed } Phase;
 
@@ -96,6 +100,9 @@ typedef struct {
     double newton_trial[DIM(N_Z)];
     double jac_fx[DIM(N_X * N_X)], jac_fz[DIM(N_X * N_Z)], jac_gx[DIM(N_Z * N_X)];
     double jac_gz[DIM(N_Z * N_Z)], jac_w[DIM(N_Z)];
+
+    /* work counted since the solver was created, logged when it is freed (see log_statistics) */
+    long loop_solves, residual_evaluations, restarts, cvode_counts[N_STATS];
 
     SUNContext sun;
     void *cvode;
@@ -235,6 +242,7 @@ static double step_limit(const double *z, const double *dz) {
  * with the last residual norm in *norm_out. */
 static int newton_iterate(Instance *c, const double *x, double *norm_out) {
     call4(c, model_resid, x, c->newton_r, c->newton_J);
+    c->residual_evaluations++;
     double norm = residual_norm(c->newton_r), last_step = INFINITY;
     for (int it = 0; it < 60; it++) {
         if (!isfinite(norm) || !all_finite(c->newton_J, N_Z * N_Z)) break;
@@ -263,6 +271,7 @@ static int newton_iterate(Instance *c, const double *x, double *norm_out) {
             if (halving > 0) lambda *= 0.5;
             for (int i = 0; i < N_Z; i++) c->z[i] = c->newton_trial[i] + lambda * c->newton_dz[i];
             call4(c, model_resid, x, c->newton_r, c->newton_J);
+            c->residual_evaluations++;
             trial = residual_norm(c->newton_r);
             accepted = isfinite(trial) && trial < norm;
         }
@@ -278,6 +287,7 @@ static int newton_iterate(Instance *c, const double *x, double *norm_out) {
  * Returns 0 on success, leaves a message naming the model time t in c->failure otherwise. */
 static int newton(Instance *c, const double *x, double t) {
     double norm = NAN;
+    c->loop_solves++;
     if (newton_iterate(c, x, &norm) == 0) return 0;
     memcpy(c->z, c->z_start, sizeof c->z);
     if (newton_iterate(c, x, &norm) == 0) return 0;
@@ -394,7 +404,36 @@ static void cvode_message(int error_code, const char *module, const char *functi
 }
 #endif
 
+/* What the integrator did: the figures to look at when a simulation is slow (docs/cosimulation.md,
+ * "Speed"). CVodeReInit zeroes CVODE's own counters, so a restart adds them to the totals first. */
+
+static void add_cvode_counts(Instance *c) {
+    long n[N_STATS] = {0};
+    CVodeGetNumSteps(c->cvode, &n[STAT_STEPS]);
+    CVodeGetNumRhsEvals(c->cvode, &n[STAT_RHS]);
+    CVodeGetNumNonlinSolvIters(c->cvode, &n[STAT_NEWTON_ITERS]);
+    CVodeGetNumNonlinSolvConvFails(c->cvode, &n[STAT_NEWTON_FAILS]);
+    CVodeGetNumErrTestFails(c->cvode, &n[STAT_ERROR_FAILS]);
+    CVodeGetNumLinSolvSetups(c->cvode, &n[STAT_SETUPS]);
+    CVodeGetNumJacEvals(c->cvode, &n[STAT_JACOBIANS]);
+    for (int i = 0; i < N_STATS; i++) c->cvode_counts[i] += n[i];
+}
+
+/* With debug logging on, the totals since the solver was created, when it is freed. */
+static void log_statistics(Instance *c) {
+    if (!c->cvode || !c->logging) return;
+    add_cvode_counts(c);
+    const long *n = c->cvode_counts;
+    logf_(c, fmi2OK, "logSolver",
+          "statistics: %ld steps, %ld right-hand sides, %ld Newton iterations (%ld failed), %ld error test "
+          "failures, %ld Newton-matrix set-ups, %ld Jacobians, %ld restarts; torn loop: %ld solves, %ld residual "
+          "evaluations", n[STAT_STEPS], n[STAT_RHS], n[STAT_NEWTON_ITERS], n[STAT_NEWTON_FAILS],
+          n[STAT_ERROR_FAILS], n[STAT_SETUPS], n[STAT_JACOBIANS], c->restarts, c->loop_solves,
+          c->residual_evaluations);
+}
+
 static void free_solver(Instance *c) {
+    log_statistics(c);
     if (c->cvode) CVodeFree(&c->cvode);
     if (c->LS) SUNLinSolFree(c->LS);
     if (c->A) SUNMatDestroy(c->A);
@@ -435,6 +474,8 @@ static fmi2Status create_solver(Instance *c) {
     if (CVodeSetLinearSolver(c->cvode, c->LS, c->A) || CVodeSetJacFn(c->cvode, jacobian))
         return fail(c, "CVODE linear solver set-up failed");
     c->inputs_changed = 0;
+    c->loop_solves = c->residual_evaluations = c->restarts = 0;
+    memset(c->cvode_counts, 0, sizeof c->cvode_counts);
     return fmi2OK;
 }
 
@@ -819,8 +860,10 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean no
                 sunrealtype last_step = 0.0;
                 CVodeGetLastStep(c->cvode, &last_step);
                 memcpy(N_VGetArrayPointer(c->nv), c->x, N_X * sizeof(double));
+                add_cvode_counts(c);
                 if (CVodeReInit(c->cvode, c->time, c->nv)) return fail(c, "CVodeReInit failed at t = %g s", c->time);
                 CVodeSetInitStep(c->cvode, last_step > 0.0 && last_step < h ? last_step : 0.0);
+                c->restarts++;
             }
             c->inputs_changed = 0;
         }
