@@ -98,6 +98,7 @@ typedef struct {
     double w[DIM(MODEL_SZ_W)];
     double newton_r[DIM(N_Z)], newton_J[DIM(N_Z * N_Z)], newton_dz[DIM(N_Z)];
     double newton_trial[DIM(N_Z)];
+    int newton_piv[DIM(N_Z)], jac_piv[DIM(N_Z)];
     double jac_fx[DIM(N_X * N_X)], jac_fz[DIM(N_X * N_Z)], jac_gx[DIM(N_Z * N_X)];
     double jac_gz[DIM(N_Z * N_Z)], jac_w[DIM(N_Z)];
 
@@ -194,35 +195,44 @@ static double residual_norm(const double *r) {
     return sqrt(s);
 }
 
-/* Solve J dz = -r in place by Gaussian elimination with partial pivoting (J column-major). */
-static int lu_solve(double *J, double *r, double *dz, int n) {
+/* LU factorisation with partial pivoting of the n x n column-major matrix A, in place: the unit
+ * lower triangle's multipliers below the diagonal, U on and above it; row k was swapped with row
+ * piv[k]. Returns -1 if a pivot is zero or not finite. */
+static int lu_factor(double *A, int *piv, int n) {
     for (int k = 0; k < n; k++) {
-        int piv = k;
+        int p = k;
         for (int i = k + 1; i < n; i++)
-            if (fabs(J[k * n + i]) > fabs(J[k * n + piv])) piv = i;
-        if (J[k * n + piv] == 0.0 || !isfinite(J[k * n + piv])) return -1;
-        if (piv != k) {
+            if (fabs(A[k * n + i]) > fabs(A[k * n + p])) p = i;
+        if (A[k * n + p] == 0.0 || !isfinite(A[k * n + p])) return -1;
+        piv[k] = p;
+        if (p != k)
             for (int j = 0; j < n; j++) {
-                double t = J[j * n + k];
-                J[j * n + k] = J[j * n + piv];
-                J[j * n + piv] = t;
+                double t = A[j * n + k];
+                A[j * n + k] = A[j * n + p];
+                A[j * n + p] = t;
             }
-            double t = r[k];
-            r[k] = r[piv];
-            r[piv] = t;
-        }
         for (int i = k + 1; i < n; i++) {
-            double f = J[k * n + i] / J[k * n + k];
-            for (int j = k; j < n; j++) J[j * n + i] -= f * J[j * n + k];
-            r[i] -= f * r[k];
+            A[k * n + i] /= A[k * n + k];
+            for (int j = k + 1; j < n; j++) A[j * n + i] -= A[k * n + i] * A[j * n + k];
         }
-    }
-    for (int k = n - 1; k >= 0; k--) {
-        double s = -r[k];
-        for (int j = k + 1; j < n; j++) s -= J[j * n + k] * dz[j];
-        dz[k] = s / J[k * n + k];
     }
     return 0;
+}
+
+/* Solve A v = b with the factors from lu_factor; b is overwritten by v. */
+static void lu_solve(const double *LU, const int *piv, double *b, int n) {
+    for (int k = 0; k < n; k++) {
+        if (piv[k] != k) {
+            double t = b[k];
+            b[k] = b[piv[k]];
+            b[piv[k]] = t;
+        }
+        for (int i = k + 1; i < n; i++) b[i] -= LU[k * n + i] * b[k];
+    }
+    for (int k = n - 1; k >= 0; k--) {
+        for (int j = k + 1; j < n; j++) b[k] -= LU[j * n + k] * b[j];
+        b[k] /= LU[k * n + k];
+    }
 }
 
 /* Largest fraction of the Newton step dz that keeps every tear variable inside its declared
@@ -247,7 +257,9 @@ static int newton_iterate(Instance *c, const double *x, double *norm_out) {
     for (int it = 0; it < 60; it++) {
         if (!isfinite(norm) || !all_finite(c->newton_J, N_Z * N_Z)) break;
         if (norm == 0.0) return 0;
-        if (lu_solve(c->newton_J, c->newton_r, c->newton_dz, N_Z)) break;
+        if (lu_factor(c->newton_J, c->newton_piv, N_Z)) break;
+        for (int i = 0; i < N_Z; i++) c->newton_dz[i] = -c->newton_r[i];
+        lu_solve(c->newton_J, c->newton_piv, c->newton_dz, N_Z);
         double step = 0.0;
         for (int i = 0; i < N_Z; i++) {
             double scale = fabs(c->z[i]) > model_z_nominal[i] ? fabs(c->z[i]) : model_z_nominal[i];
@@ -336,7 +348,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
 }
 
 /* CVODE's Jacobian d(xdot)/dx = f_x - f_z (g_z)^-1 g_x from the generated partial derivatives
- * (all dense, column-major). */
+ * (all dense, column-major; g_z factorised once for all columns). */
 static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector tmp1,
                     N_Vector tmp2, N_Vector tmp3) {
     Instance *c = (Instance *)user;
@@ -352,13 +364,14 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     c->res[1] = c->jac_fz;
     c->res[2] = c->jac_gx;
     model_jac(c->arg, c->res, c->iw, c->w, 0);
-    if (N_Z > 0) call4(c, model_resid, x, c->newton_r, c->jac_gz);
+    if (N_Z > 0) {
+        call4(c, model_resid, x, c->newton_r, c->jac_gz);
+        if (lu_factor(c->jac_gz, c->jac_piv, N_Z)) return 1;
+    }
     for (int j = 0; j < N_X; j++) {
-        if (N_Z > 0) { /* w = (g_z)^-1 g_x[:, j]; lu_solve solves A w = -r in place, so A is a copy */
-            double minus_gx[DIM(N_Z)];
-            for (int i = 0; i < N_Z; i++) minus_gx[i] = -c->jac_gx[j * N_Z + i];
-            memcpy(c->newton_J, c->jac_gz, sizeof c->jac_gz);
-            if (lu_solve(c->newton_J, minus_gx, c->jac_w, N_Z)) return 1;
+        if (N_Z > 0) { /* w = (g_z)^-1 g_x[:, j] */
+            memcpy(c->jac_w, c->jac_gx + j * N_Z, N_Z * sizeof(double));
+            lu_solve(c->jac_gz, c->jac_piv, c->jac_w, N_Z);
         }
         for (int i = 0; i < N_X; i++) {
             double v = c->jac_fx[j * N_X + i];
