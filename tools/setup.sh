@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Idempotent set-up: CVODE (Debian's libsundials-dev) and the project's virtual environment.
+# Idempotent set-up: CVODE and KLU (Debian's libsundials-dev and libsuitesparse-dev) and the
+# project's virtual environment.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,14 +12,22 @@ have_cvode() {
     return 1
 }
 
-if ! have_cvode; then
+have_klu() {
+    [ -f /usr/include/suitesparse/klu.h ] || return 1
+    for lib in /usr/lib/*/libklu.a /usr/lib/libklu.a /usr/local/lib/libklu.a; do
+        [ -f "$lib" ] && return 0
+    done
+    return 1
+}
+
+if ! have_cvode || ! have_klu; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-        echo "setup: installing libsundials-dev (CVODE) with apt-get"
+        echo "setup: installing libsundials-dev (CVODE) and libsuitesparse-dev (KLU) with apt-get"
         apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libsundials-dev >/dev/null
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libsundials-dev libsuitesparse-dev >/dev/null
     else
-        echo "setup: CVODE is missing. Install Debian's libsundials-dev (SUNDIALS 6.x static libraries):" >&2
-        echo "       sudo apt-get install libsundials-dev" >&2
+        echo "setup: CVODE or KLU is missing. Install Debian's libsundials-dev (SUNDIALS 6.x static libraries)" >&2
+        echo "       and libsuitesparse-dev (KLU): sudo apt-get install libsundials-dev libsuitesparse-dev" >&2
         exit 1
     fi
 fi

@@ -105,15 +105,25 @@ def _functions(causal: CausalModel, layout: _Layout):
     # system's model_vars has 2.6 times fewer operations with it, with the same results
     variables = ca.Function("model_vars", [x, u, p, z], [ca.cse(_vector(causal.algebraics))])
     # partial derivatives for CVODE's Jacobian: d(xdot)/dx = f_x - f_z (g_z)^-1 g_x
-    jac = ca.Function("model_jac", [x, u, p, z], ca.cse([ca.densify(ca.jacobian(xdot, x)),
-                      ca.densify(ca.jacobian(xdot, z)), ca.densify(ca.jacobian(r, x))]))
+    f_x, f_z, g_x = ca.jacobian(xdot, x), ca.jacobian(xdot, z), ca.jacobian(r, x)
+    jac = ca.Function("model_jac", [x, u, p, z], ca.cse([ca.densify(f_x), ca.densify(f_z), ca.densify(g_x)]))
     functions = [calc, start, resid, ode, variables, jac]
     for f in functions:
         free = f.free_sx()
         if free:
             names = ", ".join(s.name() for s in free[:10])
             raise ValueError(f"{causal.flat.name}: {f.name()} depends on unknown symbols {names}")
-    return functions
+    return functions, _newton_pattern(f_x.sparsity(), f_z.sparsity(), g_x.sparsity())
+
+
+def _newton_pattern(f_x: ca.Sparsity, f_z: ca.Sparsity, g_x: ca.Sparsity) -> ca.Sparsity:
+    """Where CVODE's Newton matrix I - gamma (f_x - f_z (g_z)^-1 g_x) can be nonzero, for its sparse
+    solver: (g_z)^-1 counts as dense, so the loop couples every row of f_z with every column of g_x."""
+    def ones(sparsity):
+        return ca.DM(sparsity, 1.0)
+
+    through_loop = ca.mtimes(ca.mtimes(ones(f_z), ca.DM.ones(f_z.size2(), g_x.size1())), ones(g_x))
+    return (ones(f_x) + through_loop + ca.DM.eye(f_x.size1())).sparsity()
 
 
 def _c_double(value) -> str:
@@ -132,7 +142,7 @@ def _c_array(ctype: str, name: str, values) -> str:
 
 
 def _model_header(causal: CausalModel, layout: _Layout, guid: str, workdir: Path) -> str:
-    functions = _functions(causal, layout)
+    functions, newton_pattern = _functions(causal, layout)
     generator = ca.CodeGenerator("model_functions.c", {"with_header": False, "casadi_int": "long long"})
     for f in functions:
         generator.add(f)
@@ -160,8 +170,12 @@ def _model_header(causal: CausalModel, layout: _Layout, guid: str, workdir: Path
         f"#define MODEL_SZ_RES {sz_res}",
         f"#define MODEL_SZ_IW {sz_iw}",
         f"#define MODEL_SZ_W {sz_w}",
+        f"#define N_NEWTON_NZ {newton_pattern.nnz()}",
     ]
     text = "\n".join(lines) + "\n"
+    # the Newton matrix's pattern, compressed by columns
+    text += _c_array("int", "model_newton_colptr", (str(k) for k in newton_pattern.colind()))
+    text += _c_array("int", "model_newton_row", (str(i) for i in newton_pattern.row()))
     text += _c_array("double", "model_p_default", (_c_double(v.value) for v in layout.independent))
     u_default = [_c_double(_start_float(v)) for v in layout.inputs] + (["0.0"] if layout.time_index >= 0 else [])
     text += _c_array("double", "model_u_default", u_default)

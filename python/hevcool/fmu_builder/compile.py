@@ -2,8 +2,8 @@
 
 The script (``sources/build.sh``) is the one place the compiler command is written: the builder runs
 it, and anyone can run it again on the unzipped FMU to rebuild the binary from ``sources/`` alone
-(gcc and the static CVODE libraries of SUNDIALS 6 or 7 are all it needs; the result is the same
-file). It refuses undefined symbols and implicit declarations, so that a binary which would fail to
+(gcc, the static CVODE libraries of SUNDIALS 6 or 7 and SuiteSparse's KLU are all it needs; the
+result is the same file). It refuses undefined symbols and implicit declarations, so that a binary which would fail to
 load (e.g. built against a SUNDIALS whose API changed) is never written. After linking, every
 versioned glibc symbol is checked against :data:`GLIBC_BASELINE`, the oldest glibc the FMUs load on.
 """
@@ -16,16 +16,21 @@ import shlex
 import subprocess
 from pathlib import Path
 
-__all__ = ["SUNDIALS_LIBRARIES", "GLIBC_BASELINE", "WRAPPED_FUNCTIONS", "build_script", "compile_binary",
+__all__ = ["SUNDIALS_LIBRARIES", "KLU_LIBRARIES", "GLIBC_BASELINE", "WRAPPED_FUNCTIONS", "build_script", "compile_binary",
            "glibc_versions"]
 
-#: Static CVODE libraries linked into every FMU (Debian's libsundials-dev).
+#: Static CVODE libraries linked into every FMU (Debian's libsundials-dev), with the sparse direct
+#: solver KLU that CVODE's Newton iteration uses (SuiteSparse: Debian's libsuitesparse-dev)
 SUNDIALS_LIBRARIES = (
     "sundials_cvode",
-    "sundials_sunlinsoldense",
+    "sundials_sunlinsolklu",
+    "sundials_sunmatrixsparse",
     "sundials_sunmatrixdense",
     "sundials_nvecserial",
 )
+KLU_LIBRARIES = ("klu", "amd", "colamd", "btf", "suitesparseconfig")
+#: where SuiteSparse installs klu.h (Debian, Ubuntu, Fedora), which sunlinsol_klu.h includes
+SUITESPARSE_INCLUDE = "/usr/include/suitesparse"
 
 #: Highest glibc symbol version the binaries may need: glibc 2.17 (CentOS 7, the manylinux2014
 #: baseline) and later load them.
@@ -38,7 +43,7 @@ GLIBC_BASELINE = (2, 17)
 WRAPPED_FUNCTIONS = ("exp", "log", "pow", "exp2", "log2")
 
 C_FLAGS = ("-O1", "-fPIC", "-std=gnu11", "-fvisibility=hidden", "-Wno-unused-parameter",
-           "-Werror=implicit-function-declaration", "-I.")
+           "-Werror=implicit-function-declaration", "-I.", f"-I{SUITESPARSE_INCLUDE}")
 LINK_FLAGS = ("-shared", "-Wl,--no-undefined", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic")
 
 
@@ -59,7 +64,7 @@ def build_command(identifier: str) -> list[str]:
     (``build.sh`` adds ``-l:libsundials_core.a`` before ``-lm`` where SUNDIALS 7 has it)."""
     return ["gcc", *C_FLAGS, *LINK_FLAGS, *_glibc_wrapping(), "fmu_runtime.c",
             "-o", f"../binaries/linux64/{identifier}.so",
-            *[f"-l:lib{name}.a" for name in SUNDIALS_LIBRARIES], "-lm"]
+            *[f"-l:lib{name}.a" for name in SUNDIALS_LIBRARIES + KLU_LIBRARIES], "-lm"]
 
 
 def build_script(identifier: str) -> str:
@@ -67,9 +72,9 @@ def build_script(identifier: str) -> str:
     *command, libm = build_command(identifier)
     command = " ".join(shlex.quote(a) for a in command)
     return f"""#!/bin/sh
-# Rebuilds binaries/linux64/{identifier}.so from the sources in this folder. Needs gcc and the static
-# CVODE libraries of SUNDIALS 6 or 7 on the linker's search path (Debian: apt-get install
-# libsundials-dev). The sources are fmu_runtime.c, which includes model.h (generated tables) and
+# Rebuilds binaries/linux64/{identifier}.so from the sources in this folder. Needs gcc, the static
+# CVODE libraries of SUNDIALS 6 or 7 and SuiteSparse's KLU on the linker's search path (Debian:
+# apt-get install libsundials-dev libsuitesparse-dev). The sources are fmu_runtime.c, which includes model.h (generated tables) and
 # model_functions.c (CasADi-generated model functions), and the FMI 2.0 headers fmi2*.h.
 set -e
 cd "$(dirname "$0")"
@@ -82,13 +87,14 @@ if [ -f "$(gcc -print-file-name=lib{SUNDIALS_CORE}.a)" ]; then core="-l:lib{SUND
 
 
 def _check_libraries() -> None:
-    for name in SUNDIALS_LIBRARIES:
-        found = subprocess.run(["gcc", f"-print-file-name=lib{name}.a"], capture_output=True, text=True).stdout.strip()
-        if not Path(found).is_absolute() or not Path(found).is_file():
-            raise FileNotFoundError(
-                f"lib{name}.a is not on gcc's library path: install Debian's libsundials-dev "
-                "(apt-get install libsundials-dev)"
-            )
+    for names, package in ((SUNDIALS_LIBRARIES, "libsundials-dev"), (KLU_LIBRARIES, "libsuitesparse-dev")):
+        for name in names:
+            found = subprocess.run(["gcc", f"-print-file-name=lib{name}.a"], capture_output=True, text=True).stdout.strip()
+            if not Path(found).is_absolute() or not Path(found).is_file():
+                raise FileNotFoundError(
+                    f"lib{name}.a is not on gcc's library path: install Debian's {package} "
+                    f"(apt-get install {package})"
+                )
 
 
 def glibc_versions(binary: Path) -> dict[str, tuple[int, int]]:
