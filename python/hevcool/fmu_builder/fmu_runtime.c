@@ -101,6 +101,8 @@ typedef struct {
     int newton_piv[DIM(N_Z)], jac_piv[DIM(N_Z)];
     double jac_fx[DIM(N_X * N_X)], jac_fz[DIM(N_X * N_Z)], jac_gx[DIM(N_Z * N_X)];
     double jac_gz[DIM(N_Z * N_Z)], jac_w[DIM(N_Z)];
+    double jac_values[DIM(N_NEWTON_NZ)]; /* CVODE's Jacobian on the Newton matrix's pattern */
+    int jac_saved;                       /* jac_values belong to this solver's last evaluation */
 
     /* work counted since the solver was created, logged when it is freed (see log_statistics) */
     long loop_solves, residual_evaluations, restarts, cvode_counts[N_STATS];
@@ -348,18 +350,11 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
 }
 
 /* CVODE's Jacobian d(xdot)/dx = f_x - f_z (g_z)^-1 g_x from the generated partial derivatives
- * (all dense, column-major; g_z factorised once for all columns), stored as the sparse matrix of
- * the pattern model.h gives (model_newton_colptr, model_newton_row). Sparse, because CVODE
- * factorises its Newton matrix some 3 500 times in a WLTC pass of the thermal system, where 494 of
- * the 1225 entries can be nonzero and KLU's block-triangular ordering splits off what nothing
- * depends on (the energy counters): the FMU's time per pass went down by 30 % against the dense
- * solver. */
-static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector tmp1,
-                    N_Vector tmp2, N_Vector tmp3) {
-    Instance *c = (Instance *)user;
-    (void)fy; (void)tmp1; (void)tmp2; (void)tmp3;
+ * (dense, column-major; g_z factorised once for all columns), into c->jac_values on the Newton
+ * matrix's pattern (model_newton_colptr, model_newton_row). */
+static int jacobian(Instance *c, double t, const double *x) {
+    c->jac_saved = 0;
     set_model_time(c, t);
-    const double *x = N_VGetArrayPointer(y);
     if (solve_loop(c, x, t)) return 1;
     c->arg[0] = x;
     c->arg[1] = c->u;
@@ -373,10 +368,6 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
         call4(c, model_resid, x, c->newton_r, c->jac_gz);
         if (lu_factor(c->jac_gz, c->jac_piv, N_Z)) return 1;
     }
-    /* CVODE zeroes the matrix, its index arrays included, before it asks for the Jacobian */
-    sunindextype *colptr = SUNSparseMatrix_IndexPointers(J), *row = SUNSparseMatrix_IndexValues(J);
-    double *value = SUNSparseMatrix_Data(J);
-    for (int j = 0; j <= N_X; j++) colptr[j] = model_newton_colptr[j];
     for (int j = 0; j < N_X; j++) {
         if (N_Z > 0) { /* w = (g_z)^-1 g_x[:, j] */
             memcpy(c->jac_w, c->jac_gx + j * N_Z, N_Z * sizeof(double));
@@ -387,10 +378,34 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
             double v = c->jac_fx[j * N_X + i];
             for (int k = 0; k < N_Z; k++) v -= c->jac_fz[k * N_X + i] * c->jac_w[k];
             if (!isfinite(v)) return 1;
-            row[e] = i;
-            value[e] = v;
+            c->jac_values[e] = v;
         }
     }
+    c->jac_saved = 1;
+    return 0;
+}
+
+/* CVODE's Newton matrix A = I - gamma J, sparse for KLU: CVODE factorises it some 3 500 times in a
+ * WLTC pass of the thermal system, where 494 of the 1225 entries can be nonzero and KLU's
+ * block-triangular ordering splits off what nothing depends on (the energy counters). J is
+ * evaluated afresh when CVODE says so (jok false) and otherwise taken from the instance: forming A
+ * from it here spares the zeroing, copying and scaling of a saved matrix that CVODE's default
+ * does at every set-up. */
+static int linear_system(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                         sunbooleantype *jcur, sunrealtype gamma, void *user, N_Vector tmp1, N_Vector tmp2,
+                         N_Vector tmp3) {
+    Instance *c = (Instance *)user;
+    (void)fy; (void)tmp1; (void)tmp2; (void)tmp3;
+    *jcur = !jok || !c->jac_saved;
+    if (*jcur && jacobian(c, t, N_VGetArrayPointer(y))) return 1;
+    sunindextype *colptr = SUNSparseMatrix_IndexPointers(A), *row = SUNSparseMatrix_IndexValues(A);
+    double *value = SUNSparseMatrix_Data(A);
+    for (int j = 0; j <= N_X; j++) colptr[j] = model_newton_colptr[j];
+    for (int j = 0; j < N_X; j++)
+        for (int e = model_newton_colptr[j]; e < model_newton_colptr[j + 1]; e++) {
+            row[e] = model_newton_row[e];
+            value[e] = (row[e] == j ? 1.0 : 0.0) - gamma * c->jac_values[e];
+        }
     return 0;
 }
 
@@ -495,9 +510,10 @@ static fmi2Status create_solver(Instance *c) {
     CVodeSetMaxNumSteps(c->cvode, 20000);
     c->A = SUNSparseMatrix(N_X, N_X, N_NEWTON_NZ, CSC_MAT, c->sun);
     c->LS = SUNLinSol_KLU(c->nv, c->A, c->sun);
-    if (CVodeSetLinearSolver(c->cvode, c->LS, c->A) || CVodeSetJacFn(c->cvode, jacobian))
+    if (CVodeSetLinearSolver(c->cvode, c->LS, c->A) || CVodeSetLinSysFn(c->cvode, linear_system))
         return fail(c, "CVODE linear solver set-up failed");
     c->inputs_changed = 0;
+    c->jac_saved = 0;
     c->loop_solves = c->residual_evaluations = c->restarts = 0;
     memset(c->cvode_counts, 0, sizeof c->cvode_counts);
     return fmi2OK;
