@@ -42,8 +42,8 @@ GLIBC_BASELINE = (2, 17)
 #: version of the same function.
 WRAPPED_FUNCTIONS = ("exp", "log", "pow", "exp2", "log2")
 
-#: -O2 rather than -O1: the thermal system's doStep takes 12 % less CPU (the same results, bitwise)
-#: for about 15 s more of gcc on each of the large FMUs (ThermalSystem: 7 -> 22 s)
+#: -O2 rather than -O1: the thermal system's doStep takes 12 % less CPU (the same results, bitwise);
+#: building all seven FMUs takes 213 instead of 143 s of CPU
 C_FLAGS = ("-O2", "-fPIC", "-std=gnu11", "-fvisibility=hidden", "-Wno-unused-parameter",
            "-Werror=implicit-function-declaration", "-I.", f"-I{SUITESPARSE_INCLUDE}")
 LINK_FLAGS = ("-shared", "-Wl,--no-undefined", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic")
