@@ -55,18 +55,20 @@ TOLERANCES: dict[str, dict[str, float]] = {
         "E_clnt": 200.0,           # 0.50 / 53 J
     },
     # constant boundaries: both integrate the approach to the rating points closely (largest
-    # differences at the first output, 10 s)
+    # differences at the first output, 10 s, where pymoca's start-up transient moves with the
+    # rounding of its linear solver: measured again with the sparse Newton matrix of issue 20,
+    # pymoca's Q_evap error there went 8.9e-7 -> 8.2e-6 W and its Q_cond error 4.2e-5 -> 1.2e-5 W)
     "RefrigerationRating": {
-        "Q_evap": 7e-6,            # 8.9e-7 / 2.6e-6 W
-        "Q_cond": 2e-4,            # 4.2e-5 / 4.6e-5 W
-        "Q_chiller": 3e-6,         # 4.3e-7 / 8.9e-7 W
-        "SH_evap": 5e-8,           # 5.7e-9 / 1.6e-8 K
-        "SH_chiller": 4e-8,        # 9.3e-9 / 6.5e-9 K
-        "SC_cond": 1e-6,           # 2.5e-7 / 2.8e-7 K
-        "m_flow_evap": 5e-11,      # 1.2e-11 / 1.2e-11 kg/s
-        "m_flow_chiller": 2e-11,   # 4.3e-12 / 5.1e-12 kg/s
-        "T_air_off_evap": 1e-7,    # 1.6e-9 / 4.9e-8 K
-        "T_clnt_out": 1e-7,        # 1.2e-9 / 4.9e-8 K
+        "Q_evap": 2e-5,            # 8.2e-6 / 1.3e-6 W
+        "Q_cond": 1e-4,            # 1.2e-5 / 3.6e-5 W
+        "Q_chiller": 6e-6,         # 2.1e-6 / 4.9e-7 W
+        "SH_evap": 9e-8,           # 3.2e-8 / 8.6e-9 K
+        "SH_chiller": 4e-8,        # 1.4e-8 / 2.0e-9 K
+        "SC_cond": 6e-7,           # 7.4e-8 / 2.2e-7 K
+        "m_flow_evap": 4e-10,      # 1.3e-10 / 3.4e-11 kg/s
+        "m_flow_chiller": 6e-11,   # 2.1e-11 / 5.1e-12 kg/s
+        "T_air_off_evap": 2e-7,    # 1.5e-8 / 4.9e-8 K
+        "T_clnt_out": 2e-7,        # 5.6e-9 / 4.9e-8 K
     },
     # compressor start and speed steps, chiller branch switched: omc is the less accurate one. Its
     # CS export adds output derivatives, so omc reduces the index and integrates the side pressures
