@@ -4,23 +4,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-have_cvode() {
-    [ -f /usr/include/cvode/cvode.h ] || return 1
-    for lib in /usr/lib/*/libsundials_cvode.a /usr/lib/libsundials_cvode.a /usr/local/lib/libsundials_cvode.a; do
+# have_static HEADER LIBRARY: the header and the static library are installed
+have_static() {
+    [ -f "$1" ] || return 1
+    for lib in /usr/lib/*/"$2" /usr/lib/"$2" /usr/local/lib/"$2"; do
         [ -f "$lib" ] && return 0
     done
     return 1
 }
 
-have_klu() {
-    [ -f /usr/include/suitesparse/klu.h ] || return 1
-    for lib in /usr/lib/*/libklu.a /usr/lib/libklu.a /usr/local/lib/libklu.a; do
-        [ -f "$lib" ] && return 0
-    done
-    return 1
-}
-
-if ! have_cvode || ! have_klu; then
+if ! have_static /usr/include/cvode/cvode.h libsundials_cvode.a || ! have_static /usr/include/suitesparse/klu.h libklu.a; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         echo "setup: installing libsundials-dev (CVODE) and libsuitesparse-dev (KLU) with apt-get"
         apt-get update -qq
