@@ -10,7 +10,7 @@
  *   model_ode(x, u, p, z)     -> dx/dt
  *   model_vars(x, u, p, z)    -> y                   every algebraic variable
  *
- * Co-Simulation integrates with CVODE (BDF, Newton, dense direct solver) to each communication
+ * Co-Simulation integrates with CVODE (BDF, Newton, KLU sparse direct solver) to each communication
  * point; inputs are held over a step, and the integrator is re-initialised when an input change
  * makes the derivatives jump by much more than the tolerance (see derivative_jump).
  * All state lives in the instance, so several instances can run in one process.
@@ -34,8 +34,8 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_config.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 /* What a value reference points to (model.h maps each one to a kind, an index and a type). */
 enum { VR_PARAMETER, VR_CALCULATED, VR_INPUT, VR_STATE, VR_DERIVATIVE, VR_VARIABLE };
@@ -70,6 +70,10 @@ double __wrap_pow(double a, double b);
 double __wrap_pow(double a, double b) { return pow_oldest(a, b); }
 #endif
 
+/* CVODE's counters kept in the instance (see add_cvode_counts) */
+enum { STAT_STEPS, STAT_RHS, STAT_NEWTON_ITERS, STAT_NEWTON_FAILS, STAT_ERROR_FAILS, STAT_SETUPS,
+       STAT_JACOBIANS, N_STATS };
+
 /* stepFailed: fmi2DoStep returned fmi2Discard; Failed: the FMI error state */
 typedef enum { Instantiated, InitializationMode, Running, StepFailed, Terminated, Failed } Phase;
 
@@ -94,8 +98,14 @@ typedef struct {
     double w[DIM(MODEL_SZ_W)];
     double newton_r[DIM(N_Z)], newton_J[DIM(N_Z * N_Z)], newton_dz[DIM(N_Z)];
     double newton_trial[DIM(N_Z)];
+    int newton_piv[DIM(N_Z)], jac_piv[DIM(N_Z)];
     double jac_fx[DIM(N_X * N_X)], jac_fz[DIM(N_X * N_Z)], jac_gx[DIM(N_Z * N_X)];
     double jac_gz[DIM(N_Z * N_Z)], jac_w[DIM(N_Z)];
+    double jac_values[DIM(N_NEWTON_NZ)]; /* CVODE's Jacobian on the Newton matrix's pattern */
+    int jac_saved;                       /* jac_values belong to this solver's last evaluation */
+
+    /* work counted since the solver was created, logged when it is freed (see log_statistics) */
+    long loop_solves, residual_evaluations, restarts, cvode_counts[N_STATS];
 
     SUNContext sun;
     void *cvode;
@@ -187,35 +197,44 @@ static double residual_norm(const double *r) {
     return sqrt(s);
 }
 
-/* Solve J dz = -r in place by Gaussian elimination with partial pivoting (J column-major). */
-static int lu_solve(double *J, double *r, double *dz, int n) {
+/* LU factorisation with partial pivoting of the n x n column-major matrix A, in place: the unit
+ * lower triangle's multipliers below the diagonal, U on and above it; row k was swapped with row
+ * piv[k]. Returns -1 if a pivot is zero or not finite. */
+static int lu_factor(double *A, int *piv, int n) {
     for (int k = 0; k < n; k++) {
-        int piv = k;
+        int p = k;
         for (int i = k + 1; i < n; i++)
-            if (fabs(J[k * n + i]) > fabs(J[k * n + piv])) piv = i;
-        if (J[k * n + piv] == 0.0 || !isfinite(J[k * n + piv])) return -1;
-        if (piv != k) {
+            if (fabs(A[k * n + i]) > fabs(A[k * n + p])) p = i;
+        if (A[k * n + p] == 0.0 || !isfinite(A[k * n + p])) return -1;
+        piv[k] = p;
+        if (p != k)
             for (int j = 0; j < n; j++) {
-                double t = J[j * n + k];
-                J[j * n + k] = J[j * n + piv];
-                J[j * n + piv] = t;
+                double t = A[j * n + k];
+                A[j * n + k] = A[j * n + p];
+                A[j * n + p] = t;
             }
-            double t = r[k];
-            r[k] = r[piv];
-            r[piv] = t;
-        }
         for (int i = k + 1; i < n; i++) {
-            double f = J[k * n + i] / J[k * n + k];
-            for (int j = k; j < n; j++) J[j * n + i] -= f * J[j * n + k];
-            r[i] -= f * r[k];
+            A[k * n + i] /= A[k * n + k];
+            for (int j = k + 1; j < n; j++) A[j * n + i] -= A[k * n + i] * A[j * n + k];
         }
-    }
-    for (int k = n - 1; k >= 0; k--) {
-        double s = -r[k];
-        for (int j = k + 1; j < n; j++) s -= J[j * n + k] * dz[j];
-        dz[k] = s / J[k * n + k];
     }
     return 0;
+}
+
+/* Solve A v = b with the factors from lu_factor; b is overwritten by v. */
+static void lu_solve(const double *LU, const int *piv, double *b, int n) {
+    for (int k = 0; k < n; k++) {
+        if (piv[k] != k) {
+            double t = b[k];
+            b[k] = b[piv[k]];
+            b[piv[k]] = t;
+        }
+        for (int i = k + 1; i < n; i++) b[i] -= LU[k * n + i] * b[k];
+    }
+    for (int k = n - 1; k >= 0; k--) {
+        for (int j = k + 1; j < n; j++) b[k] -= LU[j * n + k] * b[j];
+        b[k] /= LU[k * n + k];
+    }
 }
 
 /* Largest fraction of the Newton step dz that keeps every tear variable inside its declared
@@ -235,11 +254,14 @@ static double step_limit(const double *z, const double *dz) {
  * with the last residual norm in *norm_out. */
 static int newton_iterate(Instance *c, const double *x, double *norm_out) {
     call4(c, model_resid, x, c->newton_r, c->newton_J);
+    c->residual_evaluations++;
     double norm = residual_norm(c->newton_r), last_step = INFINITY;
     for (int it = 0; it < 60; it++) {
         if (!isfinite(norm) || !all_finite(c->newton_J, N_Z * N_Z)) break;
         if (norm == 0.0) return 0;
-        if (lu_solve(c->newton_J, c->newton_r, c->newton_dz, N_Z)) break;
+        if (lu_factor(c->newton_J, c->newton_piv, N_Z)) break;
+        for (int i = 0; i < N_Z; i++) c->newton_dz[i] = -c->newton_r[i];
+        lu_solve(c->newton_J, c->newton_piv, c->newton_dz, N_Z);
         double step = 0.0;
         for (int i = 0; i < N_Z; i++) {
             double scale = fabs(c->z[i]) > model_z_nominal[i] ? fabs(c->z[i]) : model_z_nominal[i];
@@ -263,6 +285,7 @@ static int newton_iterate(Instance *c, const double *x, double *norm_out) {
             if (halving > 0) lambda *= 0.5;
             for (int i = 0; i < N_Z; i++) c->z[i] = c->newton_trial[i] + lambda * c->newton_dz[i];
             call4(c, model_resid, x, c->newton_r, c->newton_J);
+            c->residual_evaluations++;
             trial = residual_norm(c->newton_r);
             accepted = isfinite(trial) && trial < norm;
         }
@@ -278,6 +301,7 @@ static int newton_iterate(Instance *c, const double *x, double *norm_out) {
  * Returns 0 on success, leaves a message naming the model time t in c->failure otherwise. */
 static int newton(Instance *c, const double *x, double t) {
     double norm = NAN;
+    c->loop_solves++;
     if (newton_iterate(c, x, &norm) == 0) return 0;
     memcpy(c->z, c->z_start, sizeof c->z);
     if (newton_iterate(c, x, &norm) == 0) return 0;
@@ -326,13 +350,11 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
 }
 
 /* CVODE's Jacobian d(xdot)/dx = f_x - f_z (g_z)^-1 g_x from the generated partial derivatives
- * (all dense, column-major). */
-static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector tmp1,
-                    N_Vector tmp2, N_Vector tmp3) {
-    Instance *c = (Instance *)user;
-    (void)fy; (void)tmp1; (void)tmp2; (void)tmp3;
+ * (dense, column-major; g_z factorised once for all columns), into c->jac_values on the Newton
+ * matrix's pattern (model_newton_colptr, model_newton_row). */
+static int jacobian(Instance *c, double t, const double *x) {
+    c->jac_saved = 0;
     set_model_time(c, t);
-    const double *x = N_VGetArrayPointer(y);
     if (solve_loop(c, x, t)) return 1;
     c->arg[0] = x;
     c->arg[1] = c->u;
@@ -342,21 +364,48 @@ static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     c->res[1] = c->jac_fz;
     c->res[2] = c->jac_gx;
     model_jac(c->arg, c->res, c->iw, c->w, 0);
-    if (N_Z > 0) call4(c, model_resid, x, c->newton_r, c->jac_gz);
+    if (N_Z > 0) {
+        call4(c, model_resid, x, c->newton_r, c->jac_gz);
+        if (lu_factor(c->jac_gz, c->jac_piv, N_Z)) return 1;
+    }
     for (int j = 0; j < N_X; j++) {
-        if (N_Z > 0) { /* w = (g_z)^-1 g_x[:, j]; lu_solve solves A w = -r in place, so A is a copy */
-            double minus_gx[DIM(N_Z)];
-            for (int i = 0; i < N_Z; i++) minus_gx[i] = -c->jac_gx[j * N_Z + i];
-            memcpy(c->newton_J, c->jac_gz, sizeof c->jac_gz);
-            if (lu_solve(c->newton_J, minus_gx, c->jac_w, N_Z)) return 1;
+        if (N_Z > 0) { /* w = (g_z)^-1 g_x[:, j] */
+            memcpy(c->jac_w, c->jac_gx + j * N_Z, N_Z * sizeof(double));
+            lu_solve(c->jac_gz, c->jac_piv, c->jac_w, N_Z);
         }
-        for (int i = 0; i < N_X; i++) {
+        for (int e = model_newton_colptr[j]; e < model_newton_colptr[j + 1]; e++) {
+            int i = model_newton_row[e];
             double v = c->jac_fx[j * N_X + i];
             for (int k = 0; k < N_Z; k++) v -= c->jac_fz[k * N_X + i] * c->jac_w[k];
             if (!isfinite(v)) return 1;
-            SM_ELEMENT_D(J, i, j) = v;
+            c->jac_values[e] = v;
         }
     }
+    c->jac_saved = 1;
+    return 0;
+}
+
+/* CVODE's Newton matrix A = I - gamma J, sparse for KLU: CVODE factorises it some 3 500 times in a
+ * WLTC pass of the thermal system, where 494 of the 1225 entries can be nonzero and KLU's
+ * block-triangular ordering splits off what nothing depends on (the energy counters). J is
+ * evaluated afresh when CVODE says so (jok false) and otherwise taken from the instance: forming A
+ * from it here spares the zeroing, copying and scaling of a saved matrix that CVODE's default
+ * does at every set-up. */
+static int linear_system(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                         sunbooleantype *jcur, sunrealtype gamma, void *user, N_Vector tmp1, N_Vector tmp2,
+                         N_Vector tmp3) {
+    Instance *c = (Instance *)user;
+    (void)fy; (void)tmp1; (void)tmp2; (void)tmp3;
+    *jcur = !jok || !c->jac_saved;
+    if (*jcur && jacobian(c, t, N_VGetArrayPointer(y))) return 1;
+    sunindextype *colptr = SUNSparseMatrix_IndexPointers(A), *row = SUNSparseMatrix_IndexValues(A);
+    double *value = SUNSparseMatrix_Data(A);
+    for (int j = 0; j <= N_X; j++) colptr[j] = model_newton_colptr[j];
+    for (int j = 0; j < N_X; j++)
+        for (int e = model_newton_colptr[j]; e < model_newton_colptr[j + 1]; e++) {
+            row[e] = model_newton_row[e];
+            value[e] = (row[e] == j ? 1.0 : 0.0) - gamma * c->jac_values[e];
+        }
     return 0;
 }
 
@@ -394,7 +443,36 @@ static void cvode_message(int error_code, const char *module, const char *functi
 }
 #endif
 
+/* What the integrator did: the figures to look at when a simulation is slow (docs/cosimulation.md,
+ * "Speed"). CVodeReInit zeroes CVODE's own counters, so a restart adds them to the totals first. */
+
+static void add_cvode_counts(Instance *c) {
+    long n[N_STATS] = {0};
+    CVodeGetNumSteps(c->cvode, &n[STAT_STEPS]);
+    CVodeGetNumRhsEvals(c->cvode, &n[STAT_RHS]);
+    CVodeGetNumNonlinSolvIters(c->cvode, &n[STAT_NEWTON_ITERS]);
+    CVodeGetNumNonlinSolvConvFails(c->cvode, &n[STAT_NEWTON_FAILS]);
+    CVodeGetNumErrTestFails(c->cvode, &n[STAT_ERROR_FAILS]);
+    CVodeGetNumLinSolvSetups(c->cvode, &n[STAT_SETUPS]);
+    CVodeGetNumJacEvals(c->cvode, &n[STAT_JACOBIANS]);
+    for (int i = 0; i < N_STATS; i++) c->cvode_counts[i] += n[i];
+}
+
+/* With debug logging on, the totals since the solver was created, when it is freed. */
+static void log_statistics(Instance *c) {
+    if (!c->cvode || !c->logging) return;
+    add_cvode_counts(c);
+    const long *n = c->cvode_counts;
+    logf_(c, fmi2OK, "logSolver",
+          "statistics: %ld steps, %ld right-hand sides, %ld Newton iterations (%ld failed), %ld error test "
+          "failures, %ld Newton-matrix set-ups, %ld Jacobians, %ld restarts; torn loop: %ld solves, %ld residual "
+          "evaluations", n[STAT_STEPS], n[STAT_RHS], n[STAT_NEWTON_ITERS], n[STAT_NEWTON_FAILS],
+          n[STAT_ERROR_FAILS], n[STAT_SETUPS], n[STAT_JACOBIANS], c->restarts, c->loop_solves,
+          c->residual_evaluations);
+}
+
 static void free_solver(Instance *c) {
+    log_statistics(c);
     if (c->cvode) CVodeFree(&c->cvode);
     if (c->LS) SUNLinSolFree(c->LS);
     if (c->A) SUNMatDestroy(c->A);
@@ -430,11 +508,14 @@ static fmi2Status create_solver(Instance *c) {
     CVodeSetErrHandlerFn(c->cvode, cvode_message, c);
 #endif
     CVodeSetMaxNumSteps(c->cvode, 20000);
-    c->A = SUNDenseMatrix(N_X, N_X, c->sun);
-    c->LS = SUNLinSol_Dense(c->nv, c->A, c->sun);
-    if (CVodeSetLinearSolver(c->cvode, c->LS, c->A) || CVodeSetJacFn(c->cvode, jacobian))
+    c->A = SUNSparseMatrix(N_X, N_X, N_NEWTON_NZ, CSC_MAT, c->sun);
+    c->LS = SUNLinSol_KLU(c->nv, c->A, c->sun);
+    if (CVodeSetLinearSolver(c->cvode, c->LS, c->A) || CVodeSetLinSysFn(c->cvode, linear_system))
         return fail(c, "CVODE linear solver set-up failed");
     c->inputs_changed = 0;
+    c->jac_saved = 0;
+    c->loop_solves = c->residual_evaluations = c->restarts = 0;
+    memset(c->cvode_counts, 0, sizeof c->cvode_counts);
     return fmi2OK;
 }
 
@@ -819,8 +900,10 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean no
                 sunrealtype last_step = 0.0;
                 CVodeGetLastStep(c->cvode, &last_step);
                 memcpy(N_VGetArrayPointer(c->nv), c->x, N_X * sizeof(double));
+                add_cvode_counts(c);
                 if (CVodeReInit(c->cvode, c->time, c->nv)) return fail(c, "CVodeReInit failed at t = %g s", c->time);
                 CVodeSetInitStep(c->cvode, last_step > 0.0 && last_step < h ? last_step : 0.0);
+                c->restarts++;
             }
             c->inputs_changed = 0;
         }
