@@ -518,7 +518,7 @@ class CoSimulation:
         inputs = self._cabin_inputs(0.0, 0.0, T_amb)
         cabin = instances.acquire(self.fmus["Cabin"], {**self.cabin_parameters, **uniform_start(
             self.fmus["Cabin"], inputs, T_amb, instances)}, self.options.tolerance)
-        thermal = instances.acquire(self.fmus["ThermalSystem"], self._thermal_starts(T_amb, T_amb),
+        thermal = instances.acquire(self.fmus["ThermalSystem"], self.thermal_parameters(T_amb, T_amb),
                                     self.options.tolerance)
         cabin.initialize(inputs)
         T_int_low, W_amb = cabin.get(["T_int_low", "W_amb"])
@@ -548,8 +548,9 @@ class CoSimulation:
         return StartState({k: float(v) for k, v in states.items()}, battery[-1] if battery else T_amb,
                           SOAK_STEP_S * len(air))
 
-    def _thermal_starts(self, battery_K: float, walls_K: float) -> dict[str, float]:
-        """The thermal-system FMU's parameters: the vehicle's, and the start temperatures."""
+    def thermal_parameters(self, battery_K: float, walls_K: float) -> dict[str, float]:
+        """The thermal-system FMU's parameters for a drive or a soak: the vehicle's, the battery's
+        and its coolant's start temperature ``battery_K`` and the circuit walls' ``walls_K`` (K)."""
         return {**self.definition.thermal_parameters, **{name: battery_K for name in _COOLANT_STARTS},
                 "T_wall_start": walls_K}
 
@@ -591,11 +592,11 @@ class CoSimulation:
 
         cabin_inputs = self._cabin_inputs(float(cycle.speed_mps[0]), o.n_passengers, start.cabin["T_air_start"])
         cabin = instances.acquire(self.fmus["Cabin"], {**self.cabin_parameters, **start.cabin}, o.tolerance)
-        thermal = instances.acquire(self.fmus["ThermalSystem"], self._thermal_starts(start.battery_K, c.ambient_K),
+        thermal = instances.acquire(self.fmus["ThermalSystem"], self.thermal_parameters(start.battery_K, c.ambient_K),
                                     o.tolerance)
         units = {**{f"cabin.{name}": cabin.units[name] for name in CABIN_OUTPUTS},
                  **{f"thermal.{name}": thermal.units[name] for name in THERMAL_OUTPUTS},
-                 "cabin.Q_flow_batt": "W"}
+                 "cabin.Q_flow_batt": "W", "control.T_evap_in_K": "K", "control.X_evap_in": "kg/kg"}
         rows_thermal, rows_cabin, rows_pt, rows_ctl = [], [], [], []
         error = None
         try:
@@ -643,7 +644,8 @@ class CoSimulation:
                 rows_ctl.append((command.compressor_speed_rad_s, float(command.txv1_open), float(command.txv2_open),
                                  float(command.pump_on), command.blower_mass_flow_kg_s, command.fan_speed,
                                  inputs.m_flow_air_engine, command.T_vent_set_K, float(command.dehumidifying),
-                                 1.0 - self._fresh_share, command.state.value, command.compressor_limit))
+                                 1.0 - self._fresh_share, command.state.value, command.compressor_limit,
+                                 inputs.T_evap_in, inputs.X_evap_in))
                 if progress is not None:
                     progress(k + 1, n)
         except (FMUError, ValueError) as exc:
@@ -701,7 +703,8 @@ class CoSimulation:
                                               "control.blower_mass_flow_kg_s", "control.fan_speed",
                                               "control.radiator_air_kg_s", "control.T_vent_set_K",
                                               "control.dehumidifying",
-                                              "control.recirculation", "control.state", "control.compressor_limit"])
+                                              "control.recirculation", "control.state", "control.compressor_limit",
+                                              "control.T_evap_in_K", "control.X_evap_in"])
         df = pd.concat([pt, th, cb, ctl], axis=1)
         o = self.options
         df = pd.concat([df, comfort_timeseries(df, self.cabin_parameters, o.clothing_clo, o.metabolic_met)], axis=1)
