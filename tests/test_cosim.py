@@ -228,6 +228,8 @@ def test_weather_moves_the_drive_through_a_changing_climate(fmus):
     assert evening.loc[before, "cabin.T_air"].equals(plain.loc[before, "cabin.T_air"])
     assert (evening.loc[after, "cabin.W_amb"] != plain.loc[after, "cabin.W_amb"]).all()
     assert plain["cabin.T_air"].iloc[-1] - evening["cabin.T_air"].iloc[-1] > 0.2
+    with pytest.raises(TypeError, match="weather is a Climate; give a function"):
+        CoSimulation(cycle, climate, options, fmus=fmus, weather=dusk)
 
 
 def test_interior_start_temperature(fmus):

@@ -175,7 +175,8 @@ class RunOptions:
     ``initial_soc``, default the vehicle file's, and gives the single-pass GTR 15 figure). ``max_ac`` runs the A/C at its
     maximum (the climatic-chamber pull-down). ``soak``: ``"shade"`` starts cabin and battery at the
     ambient temperature (or at ``cabin_start_K``/``battery_start_K``, the cabin interior at
-    ``interior_start_K``, default the cabin air's), the cabin air at the ambient humidity; ``"sun"`` first parks the vehicle (A/C, engine and pump off, empty) under the run's
+    ``interior_start_K``, default the cabin air's), the cabin air at the ambient humidity;
+    ``"sun"`` first parks the vehicle (A/C, engine and pump off, empty) under the run's
     climate for ``soak_hours`` h, or until cabin air and battery are within ``soak_margin_K`` of
     saturation when ``soak_hours`` is None, and starts the drive from that state. ``fresh_air``:
     None lets the climate control choose the intake (recirculation while it saves cooling, with a
@@ -447,6 +448,9 @@ class CoSimulation:
         _check_cost(cycle, options)
         self.cycle = cycle.resample(options.dt_s)
         self.climate = climate
+        if weather is not None and not callable(weather):
+            raise TypeError(f"CoSimulation: weather is a {type(weather).__name__}; give a function of the "
+                            f"time in s that returns a Climate, or None")
         self.weather = weather
         self.options = options
         #: the vehicle (:class:`~hevcool.vehicle.Vehicle`); its powertrain parameters are ``vehicle``
